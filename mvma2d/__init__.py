@@ -1,0 +1,21 @@
+"""mvma2d: an open re-creation of the MVMA Two-Dimensional Crash Victim Simulator.
+
+Public API::
+
+    deck = mvma2d.load_deck("decks/tutorial_example_1.dat")   # card deck or TOML
+    result = mvma2d.simulate(deck)
+    result.table(1)            # category 1, Vehicle Response, as a DataFrame
+    result.to_csv("out/")
+    result.save("run.npz"); mvma2d.load_result("run.npz")
+    mvma2d.save_deck(deck, "example1.toml")
+"""
+
+from mvma2d.deck.model import Deck
+from mvma2d.errors import DeckError, DeckIssue, DeckWarning, SimulationError
+from mvma2d.io.decks import load_deck, save_deck
+from mvma2d.results.result import Result, load_result
+from mvma2d.simulate import simulate
+
+__version__ = "0.1.0"
+__all__ = ["Deck", "DeckError", "DeckIssue", "DeckWarning", "SimulationError", "Result",
+           "load_deck", "save_deck", "simulate", "load_result", "__version__"]

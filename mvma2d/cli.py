@@ -1,0 +1,205 @@
+"""Command line: ``mvma2d run | check | echo | convert``."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import warnings
+from pathlib import Path
+
+MANIFEST = ".mvma2d-files"
+
+
+def _load(path):
+    """Load a deck, printing warnings; return (deck, ok)."""
+    from mvma2d import DeckError, DeckWarning, load_deck
+
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always", DeckWarning)
+        try:
+            deck = load_deck(path)
+        except DeckError as exc:
+            print(exc, file=sys.stderr)
+            n = len(exc.issues)
+            print(f"{path}: {n} error{'s' * (n != 1)}; nothing was run", file=sys.stderr)
+            return None
+    for w in caught:
+        if issubclass(w.category, DeckWarning):
+            print(w.message, file=sys.stderr)
+    return deck
+
+
+def prepare_folder(folder: Path, names: list[str], force: bool) -> None:
+    """Make ``folder`` ready for ``names``: refuse if it holds files mvma2d did not write.
+
+    The manifest file lists what an earlier run wrote; those files may be
+    replaced, and ones this run no longer writes are removed. Anything else
+    stops the run unless ``force`` is given (and is then left untouched).
+    """
+    folder.mkdir(parents=True, exist_ok=True)
+    manifest = folder / MANIFEST
+    ours = set(manifest.read_text().split()) if manifest.exists() else set()
+    foreign = sorted(p.name for p in folder.iterdir() if p.name != MANIFEST and p.name not in ours)
+    if foreign and not force:
+        shown = ", ".join(foreign[:5]) + (" ..." if len(foreign) > 5 else "")
+        raise FileExistsError(
+            f"{folder} holds files mvma2d did not write ({shown}); choose another folder with --out, "
+            "or pass --force to write beside them (they are left untouched)")
+    for name in ours - set(names) - set(foreign):
+        (folder / name).unlink(missing_ok=True)
+    manifest.write_text("\n".join(sorted(names)) + "\n")
+
+
+def cmd_run(args) -> int:
+    import mvma2d
+    from mvma2d.plot.histories import plot_category
+    from mvma2d.results import categories
+
+    deck = _load(args.deck)
+    if deck is None:
+        return 1
+    out = Path(args.out) if args.out else Path("results") / Path(args.deck).stem
+    names = [f"{categories.slug(n)}.csv" for n in range(51)]
+    bar = None
+    if sys.stderr.isatty():
+        from tqdm.auto import tqdm
+
+        bar = tqdm(total=100, desc="simulating", unit="%", leave=False)
+
+    def progress(fraction):
+        if bar is not None:
+            bar.n = round(100 * fraction)
+            bar.refresh()
+
+    try:
+        result = mvma2d.simulate(deck, progress=progress)
+    except mvma2d.SimulationError as exc:
+        print(f"simulation stopped: {exc}", file=sys.stderr)
+        result = exc.result
+    finally:
+        if bar is not None:
+            bar.close()
+    if result is None:
+        return 1
+    csv_names = [f"{categories.slug(n)}.csv" for n in result.categories]
+    fig_names = [f"{categories.slug(n)}.png" for n in result.categories]
+    names = csv_names + fig_names + ["summary.txt", "result.npz"]
+    try:
+        prepare_folder(out, names, args.force)
+    except FileExistsError as exc:
+        print(exc, file=sys.stderr)
+        return 1
+    result.to_csv(out)
+    for n, fig_name in zip(result.categories, fig_names):
+        fig = plot_category(result, n)
+        fig.savefig(out / fig_name, dpi=120)
+    result.save(out / "result.npz")
+    (out / "summary.txt").write_text(summary(result, args.deck), encoding="utf-8")
+    import matplotlib.pyplot as plt
+
+    plt.close("all")
+    print(summary(result, args.deck), end="")
+    print(f"wrote {len(names)} files to {out}/")
+    return 0 if result.completed else 1
+
+
+def summary(result, deck_path) -> str:
+    from mvma2d.results import categories
+    from mvma2d.results.result import title_lines
+
+    lines = [f"mvma2d run of {deck_path}", *title_lines(result.deck)]
+    c = result.deck.controls
+    lines.append(f"{c.start_time:g} to {c.end_time:g} ms, integration step {c.integration_step:g} ms, "
+                 f"output every {c.output_step:g} ms; solver time {result.wall_time * 1e3:.3f} ms")
+    lines.append("status: " + ("completed" if result.completed else f"stopped: {result.message}"))
+    lines.append("categories: " + ", ".join(f"{n} {categories.TITLES[n]}" for n in result.categories))
+    if 1 in result.categories:
+        t = result.table(1)
+        x = t.columns[1]
+        v = t.columns[2]
+        a = t.columns[3]
+        lines.append(f"vehicle: largest {x} {t[x].max():.2f}, final {v} {t[v].iloc[-1]:.2f}, "
+                     f"peak {a} {t[a].min():.2f}")
+    return "\n".join(lines) + "\n"
+
+
+def cmd_check(args) -> int:
+    from mvma2d.io.decks import parse_deck
+
+    path = Path(args.deck)
+    try:
+        text = path.read_text(encoding="utf-8", errors="replace")
+    except OSError as exc:
+        print(f"{path}: cannot read the deck: {exc.strerror}", file=sys.stderr)
+        return 1
+    _, issues = parse_deck(text, str(path))
+    for issue in issues:
+        print(issue)
+    errors = sum(i.severity == "error" for i in issues)
+    warns = len(issues) - errors
+    print(f"{path}: {errors} error{'s' * (errors != 1)}, {warns} warning{'s' * (warns != 1)}")
+    return 1 if errors else 0
+
+
+def cmd_echo(args) -> int:
+    from mvma2d.io.cards import echo
+    from mvma2d.io.decks import deck_text, looks_like_toml
+
+    path = Path(args.deck)
+    try:
+        text = path.read_text(encoding="utf-8", errors="replace")
+    except OSError as exc:
+        print(f"{path}: cannot read the deck: {exc.strerror}", file=sys.stderr)
+        return 1
+    if looks_like_toml(text):
+        deck = _load(path)
+        if deck is None:
+            return 1
+        text = deck_text(deck, "cards")
+    sys.stdout.write(echo(text))
+    return 0
+
+
+def cmd_convert(args) -> int:
+    from mvma2d import DeckError, save_deck
+
+    deck = _load(args.input)
+    if deck is None:
+        return 1
+    try:
+        save_deck(deck, args.output, overwrite=args.force)
+    except FileExistsError as exc:
+        print(exc, file=sys.stderr)
+        return 1
+    except DeckError as exc:
+        print(exc, file=sys.stderr)
+        return 1
+    print(f"wrote {args.output}")
+    return 0
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(prog="mvma2d", description="MVMA 2-D crash victim simulator")
+    sub = parser.add_subparsers(dest="command", required=True)
+    p = sub.add_parser("run", help="simulate a deck; write CSV tables, figures and a summary")
+    p.add_argument("deck")
+    p.add_argument("--out", help="results folder (default results/<deck name>)")
+    p.add_argument("--force", action="store_true", help="write into a folder that holds other files")
+    p.set_defaults(func=cmd_run)
+    p = sub.add_parser("check", help="list every error and warning in a deck")
+    p.add_argument("deck")
+    p.set_defaults(func=cmd_check)
+    p = sub.add_parser("echo", help="print the input echo (Figure 13-15)")
+    p.add_argument("deck")
+    p.set_defaults(func=cmd_echo)
+    p = sub.add_parser("convert", help="convert between card (.dat) and TOML (.toml) decks")
+    p.add_argument("input")
+    p.add_argument("output")
+    p.add_argument("--force", action="store_true", help="replace an existing output file")
+    p.set_defaults(func=cmd_convert)
+    args = parser.parse_args(argv)
+    return args.func(args)
+
+
+if __name__ == "__main__":
+    sys.exit(main())

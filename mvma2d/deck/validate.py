@@ -1,0 +1,453 @@
+"""Semantic checks of a Deck: every error and warning, located as well as the input allows.
+
+Reading (``mvma2d.io``) catches what is wrong with the text: malformed numbers,
+overflowing fields, unknown, duplicate or misplaced cards. This module catches
+what is wrong with the values: missing required cards, out-of-range values,
+undefined references, tables that do not increase, and suspect but legal input
+(G- and R-ratios that break the compatibility condition of Module 6 Part 2,
+penetration limits below the advice of Module 5).
+"""
+
+from __future__ import annotations
+
+import math
+
+from mvma2d.deck import model as m
+from mvma2d.deck import units
+from mvma2d.errors import DeckIssue
+
+#: Cards without which no simulation can start.
+REQUIRED_CARDS = {101: "general controls", 201: "link lengths", 202: "centre-of-mass positions",
+                  203: "masses", 204: "moments of inertia", 301: "initial link angles",
+                  303: "upper torso position and neck length"}
+
+
+class _Checker:
+    def __init__(self, deck: m.Deck, source: dict | None, file: str | None, present: set[int] | None):
+        self.deck = deck
+        self.source = source or {}
+        self.file = file
+        self.present = present
+        self.issues: list[DeckIssue] = []
+
+    def add(self, msg, where=None, card=None, fld=None, severity="error", at=None):
+        """Record an issue; ``where`` keys the source map, ``at`` is (line, field) if known exactly."""
+        line = None
+        if where is not None:
+            exact = self.source.get(where + (card,)) if card is not None else None
+            line, card0 = exact or self.source.get(where, (None, None))
+            card = card or card0
+        if at is not None:
+            line, fld = at
+        self.issues.append(DeckIssue(msg, self.file, line, card, fld, severity))
+
+    def warn(self, msg, where=None, card=None, fld=None):
+        self.add(msg, where, card, fld, "warning")
+
+    def increasing(self, values, what, where, card, fld):
+        """Values must increase strictly; the message points at the first offending point."""
+        points = self.source.get(where + ("points",), []) if where is not None else []
+        for k, (a, b) in enumerate(zip(values, values[1:])):
+            if not b > a:
+                at = points[k + 1] if k + 1 < len(points) else None
+                self.add(f"{what}: {b:g} follows {a:g}; values must increase strictly", where, card, fld, at=at)
+                return False
+        return True
+
+    def run(self) -> list[DeckIssue]:
+        if self.present is not None:
+            for n, what in REQUIRED_CARDS.items():
+                if n not in self.present:
+                    self.add(f"card {n} ({what}) is missing; every simulation needs it", card=n)
+        self.controls()
+        self.body()
+        self.contact()
+        self.restraints()
+        self.vehicle()
+        self.output()
+        return self.issues
+
+    # --------------------------------------------------------------------
+    def controls(self):
+        c = self.deck.controls
+        w = ("card", 101)
+        if c.units not in (1, 2):
+            self.add(f"unit system {c.units}: expected 1 (English) or 2 (metric)", w, 101, 1)
+        if c.output_units not in (0, 1, 2):
+            self.add(f"output unit system {c.output_units}: expected 0, 1 or 2", w, 101, 2)
+        if c.gravity < 0:
+            self.add(f"gravity {c.gravity:g}: expected zero (standard value) or positive", w, 101, 3)
+        if c.end_time <= c.start_time:
+            self.add(f"end time {c.end_time:g} ms is not after the start time {c.start_time:g} ms", w, 101, 6)
+        if c.integration_step <= 0:
+            self.add(f"integration step {c.integration_step:g} ms: expected a positive step", w, 101, 7)
+        else:
+            for name, fld in (("output_step", 8), ("plot_step", 9)):
+                step = getattr(c, name)
+                ratio = step / c.integration_step
+                if step <= 0 or abs(ratio - round(ratio)) > 1e-9 * max(1.0, ratio):
+                    self.add(f"{name.replace('_', ' ')} {step:g} ms: expected a positive whole multiple of the "
+                             f"integration step {c.integration_step:g} ms", w, 101, fld)
+        w2 = ("card", 102)
+        for name, allowed, fld in (("belt_system", (0, 1, 2, 3), 1), ("airbag", (0, 1), 2),
+                                   ("steering_column", (0, 1), 3), ("ellipse_pair_interpretation", (0, 1), 4),
+                                   ("region_interpretation", (0, 1), 5), ("body_contact", (0, 1), 6)):
+            v = getattr(c, name)
+            if v not in allowed:
+                self.add(f"{name.replace('_', ' ')} switch {v}: expected one of {allowed}", w2, 102, fld)
+        if c.matrix_error_bound <= 0:
+            self.add("matrix error bound must be positive (1e-6 is recommended)", w2, 102, 8)
+        if c.execution_time_limit < 0:
+            self.add("execution time limit must be zero (none) or positive", w2, 102, 9)
+        w3 = ("card", 103)
+        if not 0 < c.smallest_trial_adjustment <= c.largest_trial_adjustment:
+            self.add(f"trial adjustments: expected 0 < smallest ({c.smallest_trial_adjustment:g}) <= largest "
+                     f"({c.largest_trial_adjustment:g})", w3, 103, 1)
+        if c.shared_iteration_limit < 1:
+            self.add("shared-deformation iteration limit must be at least 1", w3, 103, 5)
+
+    def missing(self, card) -> bool:
+        """True if a card deck lacks this card (its values are then defaults, already reported)."""
+        return self.present is not None and card not in self.present
+
+    def body(self):
+        d = self.deck
+        b = d.body
+        for i, mass in enumerate(b.masses if not self.missing(203) else []):
+            if not mass > 0:
+                self.add(f"mass of the {m.BODY_NAMES[i].replace('_', ' ')} is {mass:g}; masses must be positive",
+                         ("card", 203), 203, i + 1)
+        if b.neck_mass < 0:
+            self.add("neck mass must not be negative", ("card", 203), 203, 9)
+        for i, inertia in enumerate(b.moments_of_inertia if not self.missing(204) else []):
+            if not inertia > 0:
+                self.add(f"moment of inertia of the {m.BODY_NAMES[i].replace('_', ' ')} is {inertia:g}; "
+                         "it must be positive", ("card", 204), 204, i + 1)
+        if not 0 <= b.neck_mass_upper_fraction <= 1:
+            self.add("neck mass fraction at the upper joint must be from 0 to 1", ("card", 202), 202, 9)
+        for name, fld in (("upper_torso_length", 2), ("middle_torso_length", 3), ("lower_torso_length", 4),
+                          ("upper_leg_length", 5), ("upper_arm_length", 7)):
+            if getattr(b, name) < 0:
+                self.add(f"{name.replace('_', ' ')} must not be negative", ("card", 201), 201, fld)
+        if d.initial.neck_length <= 0 and not self.missing(303):
+            self.add(f"initial neck length {d.initial.neck_length:g}: the neck joints must be apart",
+                     ("card", 303), 303, 5)
+        for j, joint in enumerate(d.joints):
+            for res, card in ((joint.resistance, 205 + j), (joint.extension, (215, 216)[j] if j < 2 else None)):
+                if res is None:
+                    continue
+                where = ("card", card)
+                ext = card in (215, 216)
+                if not ext and res.upper_stop < res.lower_stop:
+                    self.add(f"joint {j + 1} ({m.JOINT_NAMES[j].replace('_', '-')}): upper stop {res.upper_stop:g} "
+                             f"is below the lower stop {res.lower_stop:g}; the upper stop is the positive-most",
+                             where, card, 7)
+                if not 0 <= res.r_ratio <= 1:
+                    self.add(f"joint {j + 1}: R-ratio {res.r_ratio:g} must be from 0 to 1", where, card, 9)
+                if res.friction_torque < 0:
+                    self.add(f"joint {j + 1}: friction torque must not be negative", where, card, 5)
+                if res.friction_torque > 0 and res.friction_threshold <= 0:
+                    self.add(f"joint {j + 1}: friction needs a positive velocity threshold (slide 2-14)",
+                             where, card, 6)
+        for site, muscle in d.muscles.items():
+            self.increasing(muscle.activity.times, f"muscle {site}: activity table times",
+                            ("muscle", site), None, 1)
+
+    def contact(self):
+        d = self.deck
+        for name, e in d.ellipses.items():
+            where = ("ellipse", name)
+            if not 1 <= e.link <= 8:
+                self.add(f"ellipse {name!r}: link {e.link}: expected a body link 1-8", where, 219, 5)
+            if not 1 <= e.friction_class <= 5:
+                self.add(f"ellipse {name!r}: friction class {e.friction_class}: expected 1-5", where, 219, 6)
+            if e.semi_axis_along <= 0 or e.semi_axis_across <= 0:
+                self.add(f"ellipse {name!r}: semi-axes must be positive", where, 220, 5)
+            self.material_ref(e.material, "ellipse", f"ellipse {name!r}", where, 219, 3)
+        for name, mat in d.materials.items():
+            self.material(name, mat)
+        for name, curve in d.curves.items():
+            self.curve(name, curve, (curve.role, name))
+        for name, pair in d.ratio_curves.items():
+            for curve in pair:
+                self.curve(name, curve, (curve.role, name))
+        for name, r in d.regions.items():
+            where = ("region", name)
+            if not 1 <= r.friction_class <= 10:
+                self.add(f"region {name!r}: friction class {r.friction_class}: expected 1-10", where, 402, 4)
+            if r.frame not in (0, 1):
+                self.add(f"region {name!r}: frame {r.frame}: expected 0 (vehicle) or 1 (inertial)", where, 401, 5)
+            self.material_ref(r.material, "region", f"region {name!r}", where, 401, 3)
+            if not r.segments:
+                self.add(f"region {name!r} has no line segments (409 cards naming it)", where, 401, 1)
+            for k, s in enumerate(r.segments):
+                self.segment(name, s)
+                if k and s.motion and r.segments[k - 1].motion:
+                    prev = r.segments[k - 1].motion[0]
+                    cur = s.motion[0]
+                    gap = math.hypot(cur.xa - prev.xb, cur.za - prev.zb)
+                    if gap > 1e-6:
+                        self.warn(f"region {name!r}: segment {s.name!r} starts {gap:.3g} from the end of "
+                                  f"{r.segments[k - 1].name!r}; a region's segments connect end to end "
+                                  "(slide 5-3)", ("segment", s.name), 411, 4)
+        seen = set()
+        for k, f in enumerate(d.friction):
+            where = (412, k)
+            if not 1 <= f.ellipse_class <= 5:
+                self.add(f"friction pair: ellipse class {f.ellipse_class}: expected 1-5", where, 412, 1)
+            if not 1 <= f.region_class <= 10:
+                self.add(f"friction pair: region class {f.region_class}: expected 1-10", where, 412, 2)
+            key = (f.ellipse_class, f.region_class)
+            if key in seen:
+                self.add(f"friction pair {key} is given twice", where, 412, 1)
+            seen.add(key)
+        for k, it in enumerate(d.interactions):
+            where = (106, k)
+            if it.first not in d.ellipses:
+                self.add(f"interaction names ellipse {it.first!r}, which no 219 card defines", where, 106, 1)
+            if it.second not in d.regions and it.second not in d.ellipses:
+                self.add(f"interaction names {it.second!r}, which is neither a region (401) nor an ellipse (219)",
+                         where, 106, 3)
+
+    def material_ref(self, name, family, owner, where, card, fld):
+        if not name:
+            return
+        mat = self.deck.materials.get(name)
+        if mat is None:
+            self.add(f"{owner} is made of material {name!r}, which is not defined", where, card, fld)
+        elif mat.family != family:
+            self.add(f"{owner} is made of {name!r}, a {mat.family} material; expected an {family} material "
+                     f"(cards {_FAMILY_FIRST[family]})", where, card, fld)
+
+    def material(self, name, mat):
+        d = self.deck
+        where = ("material", name)
+        first = int(_FAMILY_FIRST[mat.family].split(",")[0])
+        for label, curve_name, table, fld in (("static loading", mat.static_curve, d.curves, 7),
+                                              ("inertial spike", mat.spike_curve, d.curves, 8),
+                                              ("G- and R-ratio", mat.ratio_curve, d.ratio_curves, 9)):
+            if not curve_name:
+                if fld == 7:
+                    self.add(f"material {name!r} names no static loading curve", where, first + 1, 7)
+                continue
+            if curve_name not in table:
+                self.add(f"material {name!r}: its {label} curve {curve_name!r} is not defined", where, first + 1, fld)
+        for a, b, what, fld in (("spike_peak", "spike_cutoff", "inertial spike peak", 3),
+                                ("breakdown_start", "breakdown_end", "breakdown start", 6)):
+            va, vb = getattr(mat, a), getattr(mat, b)
+            if va < 0 or vb < 0:
+                self.add(f"material {name!r}: deflections must not be negative", where, first, fld)
+            elif vb < va:
+                self.add(f"material {name!r}: {what} {va:g} is beyond its end {vb:g}", where, first, fld)
+        if mat.yield_deflection < 0:
+            self.add(f"material {name!r}: yield deflection must not be negative", where, first, 5)
+        if mat.force_epsilon < 0:
+            self.add(f"material {name!r}: force epsilon must not be negative", where, first + 1, 3)
+        self.compatibility(name, mat)
+
+    def curve(self, name, curve, where):
+        if not curve.points and not curve.polynomial:
+            self.add(f"curve {name!r} ({curve.role}) has no points", where)
+            return
+        xs = [p[0] for p in curve.points]
+        self.increasing(xs, f"curve {name!r} ({curve.role.replace('_', '-')}) deflections", where, None, 3)
+        if curve.role in ("g_ratio", "r_ratio"):
+            vals = [p[1] for p in curve.points] if curve.points else []
+            if any(not 0 <= v <= 1 for v in vals):
+                self.add(f"curve {name!r} ({curve.role.replace('_', '-')}): ratios must be from 0 to 1", where, None, 4)
+
+    def compatibility(self, name, mat):
+        """Module 6-2 slide 10: R <= C / A_L for every turnaround deflection."""
+        d = self.deck
+        pair = d.ratio_curves.get(mat.ratio_curve)
+        load = d.curves.get(mat.static_curve)
+        if pair is None or load is None:
+            return
+        top = mat.breakdown_start if mat.breakdown_start > 0 else None
+        xs = [p[0] for p in load.points] if load.points else [1.0]
+        top = min(top, xs[-1]) if top else xs[-1]
+        lo = max(mat.yield_deflection, 1e-9)
+        if top <= lo:
+            return
+        n = 400
+        area = 0.0
+        prev_x, prev_f = 0.0, 0.0
+        for k in range(1, n + 1):
+            x = top * k / n
+            f = curve_value(load, x)
+            area += 0.5 * (f + prev_f) * (x - prev_x)
+            prev_x, prev_f = x, f
+            if x <= lo or area <= 0 or f <= 0:
+                continue
+            g = curve_value(pair[0], x)
+            r = curve_value(pair[1], x)
+            limit = (x - g * x) * f / 2 / area
+            if r > limit + 1e-9:
+                self.warn(f"material {name!r}: at a turnaround deflection of {x:.3g} the G-ratio {g:.3g} and "
+                          f"R-ratio {r:.3g} are incompatible: R must not exceed C/A_L = {limit:.3g} "
+                          "(Module 6-2 slides 9-10); unloading there will be a straight line to the permanent "
+                          "set, ignoring R. Reducing G is usually better than reducing R.",
+                          ("material", name), _first_card(mat) + 1, 9)
+                return
+
+    def segment(self, region, s):
+        where = ("segment", s.name)
+        if not 0 <= s.edge_constant <= 0.5:
+            self.add(f"segment {s.name!r}: edge constant {s.edge_constant:g}: expected 0 to 0.5 (slide 6-2-6)",
+                     where, 409, 5)
+        if s.direction_factor not in (-1, 1):
+            self.add(f"segment {s.name!r}: direction factor {s.direction_factor}: expected +1 or -1 (slide 5-8)",
+                     where, 409, 6)
+        if s.penetration_limit < 0:
+            self.add(f"segment {s.name!r}: penetration limit must not be negative", where, 410, 4)
+        self.increasing([p.time for p in s.motion], f"segment {s.name!r}: 411 times", where, 411, 3)
+        for p in s.motion:
+            if math.hypot(p.xb - p.xa, p.zb - p.za) == 0:
+                self.add(f"segment {s.name!r}: endpoints coincide at {p.time:g} ms", where, 411, 4)
+                break
+        c = self.deck.controls
+        if c.units not in (1, 2):
+            return  # already an error; units of the advice would be meaningless
+        v = self.impact_speed()
+        advice = v * c.integration_step * 1e-3
+        if 0 < s.penetration_limit < advice * (1 - 1e-9):
+            self.warn(f"segment {s.name!r}: penetration limit {s.penetration_limit:g} is below Module 5's advice "
+                      f"max(delta0, v dt) = max(delta0, {advice:.3g}) with v = {v:.4g} "
+                      f"{units.label('velocity', c.units)} and dt = {c.integration_step:g} ms, where delta0 is the "
+                      "largest initial deflection of an ellipse against it; real contacts may be taken as false",
+                      where, 410, 4)
+
+    def impact_speed(self):
+        """Module 5's v_max: the crash impact speed, in the deck's length per second."""
+        v = self.deck.vehicle
+        c = self.deck.controls
+        factor = units.to_si("vehicle_velocity", c.units) / units.to_si("velocity", c.units)
+        return math.hypot(v.vx0, v.vz0) * factor
+
+    def restraints(self):
+        d = self.deck
+        c = d.controls
+        if c.belt_system in (1, 2) and d.three_belt is None:
+            self.add(f"belt system switch {c.belt_system} asks for the three-belt system, but cards 701-703 are "
+                     "missing", ("card", 102), 102, 1)
+        if c.belt_system == 3 and d.advanced_belt is None:
+            self.add("belt system switch 3 asks for the advanced belt system, but card 710 is missing",
+                     ("card", 102), 102, 1)
+        if c.belt_system == 0 and (d.three_belt is not None or d.advanced_belt is not None):
+            self.warn("belt cards are present but card 102 field 1 is 0: no belt forces will be computed "
+                      "(slide 9-6)", ("card", 102), 102, 1)
+        if d.three_belt is not None:
+            tb = d.three_belt
+            for attr, card, fld in (("lap_webbing", 702, 1), ("upper_webbing", 703, 1), ("lower_webbing", 703, 5)):
+                name = getattr(tb, attr)
+                if c.belt_system == 1 and attr != "lap_webbing":
+                    continue
+                if not name and c.belt_system in (1, 2):
+                    self.add(f"three-belt system: {attr.replace('_', ' ')} is not named", ("card", card), card, fld)
+                self.material_ref(name, "webbing", f"three-belt {attr.replace('_', ' ')}", ("card", card), card, fld)
+            if tb.webbing_measure not in (1, 2):
+                self.add("webbing measure: expected 1 (deflection) or 2 (strain)", ("card", 702), 702, 8)
+            if tb.lower_link not in (2, 3, 4):
+                self.add(f"lower harness link {tb.lower_link}: expected a torso link 2, 3 or 4", ("card", 702), 702, 7)
+        if d.advanced_belt is not None:
+            for k, seg in enumerate(d.advanced_belt.segments):
+                if not 1 <= seg.number <= 7:
+                    self.add(f"advanced belt segment number {seg.number}: expected 1-7", (711, k), 711, 3)
+                self.material_ref(seg.webbing, "webbing", f"belt segment B{seg.number}", (711, k), 711, 1)
+            for k, reel in enumerate(d.advanced_belt.reels):
+                if not 1 <= reel.anchor <= 3:
+                    self.add(f"inertia reel at anchor {reel.anchor}: expected 1-3 (the outboard lap anchor 4 "
+                             "cannot have one)", (713, k), 713, 1)
+        if c.airbag and d.airbag is None:
+            self.add("airbag switch is on but cards 901-909 are missing", ("card", 102), 102, 2)
+        if d.airbag is not None:
+            bag = d.airbag
+            for attr in ("inlet_mass_flow", "supply_temperature", "porosity"):
+                self.increasing(getattr(bag, attr).times, f"airbag {attr.replace('_', ' ')} table", None, None, 1)
+            if not 4 <= len(bag.interior_points) <= 12:
+                self.add("airbag frontal interior: expected 2 to 6 points", ("card", 907), 907, 1)
+        if c.steering_column and d.steering is None:
+            self.add("steering column switch is on but card 801 is missing", ("card", 102), 102, 3)
+        if d.head_force is not None:
+            hf = d.head_force
+            self.increasing(hf.fx.times, "head force x table times", ("card", 605), 605, 1)
+            self.increasing(hf.fz.times, "head force z table times", ("card", 606), 606, 1)
+            if hf.frame not in (0, 1):
+                self.add("head force frame: expected 0 (inertial) or 1 (head axes)", ("card", 605), 605, 2)
+
+    def vehicle(self):
+        v = self.deck.vehicle
+        c = self.deck.controls
+        for table, card, what in ((v.horizontal, 602, "horizontal"), (v.vertical, 603, "vertical"),
+                                  (v.pitch, 604, "pitch")):
+            where = ("card", card)
+            if not self.increasing(table.times, f"{what} acceleration table times", where, card, 1):
+                continue
+            if table.times and table.times[-1] < c.end_time:
+                self.warn(f"{what} acceleration table ends at {table.times[-1]:g} ms, before the end time "
+                          f"{c.end_time:g} ms; its last value is held", where, card, 1)
+            if table.times and table.times[0] > c.start_time:
+                self.warn(f"{what} acceleration table starts at {table.times[0]:g} ms, after the start time; "
+                          "its first value is held before it", where, card, 1)
+        for attr, card, fld in (("horizontal_units", 602, 2), ("vertical_units", 603, 2), ("pitch_units", 604, 2)):
+            if getattr(v, attr) not in (1, 2):
+                self.add(f"{attr.replace('_', ' ')} {getattr(v, attr)}: expected 1 or 2", ("card", card), card, fld)
+        if v.frame not in (1, 2):
+            self.add(f"acceleration frame {v.frame}: expected 1 (inertial) or 2 (vehicle frame)", ("card", 602), 602, 3)
+
+    def output(self):
+        o = self.deck.output
+        if 0 in o.categories[1:]:
+            self.add("category 0 (input summary) must come first if it is printed at all (slide 12-5)",
+                     ("card", 1001), 1001, 1)
+        if o.plot_frames > 27 or len(o.plot_times) > 27:
+            self.add("at most 27 printer-plot frames are allowed (slide 12-13)", ("card", 1501), 1501, 1)
+        self.increasing(o.plot_times, "printer plot times", ("card", 1502), 1502, 1)
+        if (o.plot_x_min, o.plot_x_max) != (0.0, 0.0) and o.plot_x_max <= o.plot_x_min:
+            self.add("printer plot: right margin must exceed the left margin", ("card", 1500), 1500, 4)
+
+
+_FAMILY_FIRST = {"ellipse": "221, 222", "region": "403, 404", "webbing": "704, 705"}
+
+
+def _first_card(mat):
+    return int(_FAMILY_FIRST[mat.family].split(",")[0])
+
+
+def curve_value(curve: m.Curve, x: float) -> float:
+    """Value of a material curve at ``x``: linear between points, held beyond the ends."""
+    if curve.polynomial:
+        c = curve.polynomial
+        if curve.role in ("g_ratio", "r_ratio"):
+            return sum(ck * x**k for k, ck in enumerate(c))
+        return sum(ck * x ** (k + 1) for k, ck in enumerate(c))
+    pts = curve.points
+    if x <= pts[0][0]:
+        return pts[0][1]
+    for (x0, y0), (x1, y1) in zip(pts, pts[1:]):
+        if x <= x1:
+            return y0 + (y1 - y0) * (x - x0) / (x1 - x0) if x1 > x0 else y1
+    return pts[-1][1]
+
+
+def validate(deck: m.Deck, *, source: dict | None = None, file: str | None = None,
+             present: set[int] | None = None) -> list[DeckIssue]:
+    """Check a deck's values.
+
+    Parameters
+    ----------
+    deck : Deck
+    source : dict, optional
+        ``(what, name) -> (line, card)`` from the card reader, to locate messages.
+    file : str, optional
+        File name for messages.
+    present : set of int, optional
+        Card numbers present in a card deck; required cards are checked only
+        when given (a TOML deck states every field).
+
+    Returns
+    -------
+    list of DeckIssue
+        Errors and warnings (``severity``), in the order found.
+    """
+    return _Checker(deck, source, file, present).run()

@@ -1,0 +1,129 @@
+"""The Result of a simulation: SI histories, the deck, and tables on request."""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from mvma2d.deck.model import Deck
+from mvma2d.errors import DeckError
+from mvma2d.results import categories
+from mvma2d.results.tables import BUILDERS, display_system
+
+FORMAT_VERSION = 1
+
+
+@dataclass
+class Result:
+    """What a simulation computed.
+
+    Attributes
+    ----------
+    deck : Deck
+        The input, as simulated.
+    time : ndarray
+        Output times [s].
+    vehicle : ndarray, shape (n, 9)
+        Vehicle origin motion at the output times, SI, columns as
+        ``mvma2d.core.vehicle`` names them.
+    gravity : float
+        Acceleration due to gravity used [m/s^2].
+    completed : bool
+        False if the run stopped early; ``message`` then says why.
+    wall_time : float
+        Solver time after compilation [s].
+    """
+
+    deck: Deck
+    time: np.ndarray
+    vehicle: np.ndarray
+    gravity: float
+    completed: bool = True
+    message: str = ""
+    wall_time: float = 0.0
+    meta: dict = field(default_factory=dict)
+
+    @property
+    def categories(self) -> list[int]:
+        """Categories this result can tabulate (recorded and computed)."""
+        off = set(self.deck.not_recorded)
+        return [c for c in sorted(BUILDERS) if c not in off]
+
+    def table(self, category, *, units: str | None = None) -> pd.DataFrame:
+        """One output category as a DataFrame.
+
+        Parameters
+        ----------
+        category : int or str
+            Category number (0-50) or title, e.g. ``1`` or ``"Vehicle Response"``.
+        units : {None, 'english', 'metric', 'si'}
+            None takes the deck's output unit system. Time is in ms.
+        """
+        n = categories.lookup(category)
+        if n in self.deck.not_recorded:
+            raise KeyError(f"category {n} ({categories.TITLES[n]}) was not recorded: its switch on cards "
+                           "107-111 is 1")
+        if n not in BUILDERS:
+            raise KeyError(f"category {n} ({categories.TITLES[n]}) is not computed by this version of "
+                           f"mvma2d; available: {self.categories}")
+        return BUILDERS[n](self, display_system(self.deck, units))
+
+    def to_csv(self, folder, *, units: str | None = None) -> list[Path]:
+        """Write one CSV per available category into ``folder``; return the paths.
+
+        Each file starts with comment lines (``#``) naming the deck's titles and
+        the category; ``pandas.read_csv(path, comment="#")`` reads it back.
+        """
+        folder = Path(folder)
+        folder.mkdir(parents=True, exist_ok=True)
+        written = []
+        for n in self.categories:
+            path = folder / f"{categories.slug(n)}.csv"
+            with path.open("w", encoding="utf-8", newline="") as fh:
+                for line in title_lines(self.deck):
+                    fh.write(f"# {line}\n")
+                fh.write(f"# category {n}: {categories.TITLES[n]}\n")
+                self.table(n, units=units).to_csv(fh, index=False, float_format="%.10g")
+            written.append(path)
+        return written
+
+    def save(self, path) -> Path:
+        """Save to a ``.npz`` file that :func:`load_result` reads back."""
+        from mvma2d.io.text import write_toml
+
+        path = Path(path)
+        meta = dict(self.meta, format=FORMAT_VERSION, completed=self.completed, message=self.message,
+                    wall_time=self.wall_time, gravity=self.gravity)
+        np.savez_compressed(path, time=self.time, vehicle=self.vehicle,
+                            deck=np.array(write_toml(self.deck)), meta=np.array(json.dumps(meta)))
+        return path if path.suffix == ".npz" else path.with_suffix(path.suffix + ".npz")
+
+
+def title_lines(deck: Deck) -> list[str]:
+    """The page-heading lines: run title (card 100) and the sub-titles (200-900)."""
+    run = deck.titles.get(100, "").strip()
+    subs = " ".join(deck.titles[n].strip() for n in sorted(deck.titles) if n != 100 and deck.titles[n].strip())
+    return [line for line in (run, subs) if line]
+
+
+def load_result(path) -> Result:
+    """Read a Result written by :meth:`Result.save`."""
+    from mvma2d.io.text import read_toml
+
+    path = Path(path)
+    with np.load(path, allow_pickle=False) as data:
+        meta = json.loads(str(data["meta"]))
+        if meta.get("format") != FORMAT_VERSION:
+            raise ValueError(f"{path}: result format {meta.get('format')} is not {FORMAT_VERSION}")
+        deck, issues = read_toml(str(data["deck"]), str(path))
+        errors = [i for i in issues if i.severity == "error"]
+        if errors:
+            raise DeckError(errors)
+        return Result(deck, data["time"].copy(), data["vehicle"].copy(), meta["gravity"],
+                      meta["completed"], meta["message"], meta["wall_time"],
+                      {k: v for k, v in meta.items()
+                       if k not in ("format", "completed", "message", "wall_time", "gravity")})

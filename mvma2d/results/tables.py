@@ -1,0 +1,69 @@
+"""Result tables: one builder per output category, SI histories in, pandas out.
+
+Columns carry their unit in brackets; time is in ms. Units follow the deck's
+output system (card 101 field 2, or its input system), or SI on request.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+
+from mvma2d.core import vehicle as cv
+from mvma2d.deck import units
+
+MPH = 0.44704      # m/s
+KMH = 1.0 / 3.6    # m/s
+
+
+def display_system(deck, requested) -> str:
+    """'english', 'metric' or 'si' for a table request (None takes the deck's)."""
+    if requested is None:
+        system = deck.controls.output_units or deck.controls.units
+        return "english" if system == units.ENGLISH else "metric"
+    req = str(requested).lower()
+    if req not in ("english", "metric", "si"):
+        raise ValueError(f"units {requested!r}: expected 'english', 'metric' or 'si'")
+    return req
+
+
+def _edit(values: np.ndarray, minimum_si: float) -> np.ndarray:
+    """Acceleration editing (slide 12-7): magnitudes below the minimum print as zero."""
+    out = values.copy()
+    if minimum_si > 0:
+        out[np.abs(out) < minimum_si] = 0.0
+    return out
+
+
+def vehicle_response(result, system: str) -> pd.DataFrame:
+    """Category 1 as Figure 13-18 prints it."""
+    v = result.vehicle
+    g = result.gravity
+    edit = result.deck.controls.acceleration_edit_minimum * g
+    if system == "si":
+        length, lu, speed, su, vspeed, vsu, acc, au = 1.0, "m", 1.0, "m/s", 1.0, "m/s", 1.0, "m/s^2"
+        angle, angu = 1.0, "rad"
+    else:
+        sysno = units.ENGLISH if system == "english" else units.METRIC
+        length, lu = units.to_si("length", sysno), units.label("length", sysno)
+        speed, su = (MPH, "mph") if system == "english" else (KMH, "km/h")
+        vspeed, vsu = units.to_si("vehicle_velocity", sysno), units.label("vehicle_velocity", sysno)
+        acc, au = g, "g"
+        angle, angu = np.pi / 180.0, "deg"
+    cols = {
+        "time [ms]": result.time * 1e3,
+        f"horizontal displacement [{lu}]": v[:, cv.X] / length,
+        f"horizontal velocity [{su}]": v[:, cv.VX] / speed,
+        f"horizontal acceleration [{au}]": _edit(v[:, cv.AX], edit) / acc,
+        f"vertical displacement [{lu}]": v[:, cv.Z] / length,
+        f"vertical velocity [{vsu}]": v[:, cv.VZ] / vspeed,
+        f"vertical acceleration [{au}]": _edit(v[:, cv.AZ], edit) / acc,
+        f"pitch angle [{angu}]": v[:, cv.THETA] / angle,
+        "pitch velocity [rad/s]": v[:, cv.OMEGA],
+        "pitch acceleration [rad/s^2]": v[:, cv.ALPHA],
+    }
+    return pd.DataFrame(cols)
+
+
+#: category -> builder(result, system) -> DataFrame
+BUILDERS = {1: vehicle_response}
