@@ -8,6 +8,7 @@ import warnings
 from pathlib import Path
 
 MANIFEST = ".mvma2d-files"
+STEP_CATEGORIES = {1}  # recorded at every integration step: figures draw them that finely
 
 
 def _load(path):
@@ -91,7 +92,7 @@ def cmd_run(args) -> int:
         return 1
     result.to_csv(out)
     for n, fig_name in zip(result.categories, fig_names):
-        fig = plot_category(result, n)
+        fig = plot_category(result, n, every_step=n in STEP_CATEGORIES)
         fig.savefig(out / fig_name, dpi=120)
     result.save(out / "result.npz")
     (out / "summary.txt").write_text(summary(result, args.deck), encoding="utf-8")
@@ -114,12 +115,12 @@ def summary(result, deck_path) -> str:
     lines.append("status: " + ("completed" if result.completed else f"stopped: {result.message}"))
     lines.append("categories: " + ", ".join(f"{n} {categories.TITLES[n]}" for n in result.categories))
     if 1 in result.categories:
-        t = result.table(1)
-        x = t.columns[1]
-        v = t.columns[2]
-        a = t.columns[3]
-        lines.append(f"vehicle: largest {x} {t[x].max():.2f}, final {v} {t[v].iloc[-1]:.2f}, "
-                     f"peak {a} {t[a].min():.2f}")
+        from mvma2d.results.tables import crash_pulse
+
+        p = crash_pulse(result)
+        lines.append(f"crash pulse (slide 13-6 terms): impact velocity {p['impact velocity']:.1f}, "
+                     f"delta-V {p['delta-V']:.1f} {p['velocity unit']}, peak {p['peak acceleration']:.1f} g "
+                     f"at {p['peak time']:g} ms, crush {p['crush']:.1f} {p['length unit']}")
     return "\n".join(lines) + "\n"
 
 

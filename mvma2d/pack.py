@@ -70,7 +70,8 @@ def _table(table: Table, factor: float) -> tuple[np.ndarray, np.ndarray]:
     if not table.times:  # no card: zero acceleration throughout
         return np.zeros(1), np.zeros(1)
     t = np.asarray(table.times, dtype=np.float64) * 1e-3
-    v = np.asarray(table.values, dtype=np.float64) * factor
+    with np.errstate(over="ignore"):  # an absurd value becomes inf; simulate reports it
+        v = np.asarray(table.values, dtype=np.float64) * factor
     return np.ascontiguousarray(t), np.ascontiguousarray(v)
 
 

@@ -17,11 +17,10 @@ from mvma2d.results.result import Result
 __all__ = ["simulate"]
 
 
-def output_times(model) -> np.ndarray:
-    """Output times [s]: the start time and every output step up to the end time."""
+def step_times(model) -> np.ndarray:
+    """Times of every accepted integration step [s], the start time included."""
     tc = model.time
-    n_out = tc.n_steps // tc.output_every + 1
-    return tc.start + np.arange(n_out) * tc.output_every * tc.step
+    return tc.start + np.arange(tc.n_steps + 1) * tc.step
 
 
 def simulate(deck: Deck, *, progress: Callable[[float], None] | None = None) -> Result:
@@ -54,7 +53,7 @@ def simulate(deck: Deck, *, progress: Callable[[float], None] | None = None) -> 
     if errors:
         raise DeckError(errors)
     model = pack(deck)
-    times = output_times(model)
+    times = step_times(model)
     out = np.empty((times.size, cv.N_COLUMNS))
     v = model.vehicle
     args = (v.x_time, v.x_accel, v.z_time, v.z_accel, v.pitch_time, v.pitch_accel,
@@ -65,7 +64,7 @@ def simulate(deck: Deck, *, progress: Callable[[float], None] | None = None) -> 
     start = _time.perf_counter()
     cv.vehicle_motion(times, *args, out)
     wall = _time.perf_counter() - start
-    result = Result(deck, times, out, model.gravity, wall_time=wall,
+    result = Result(deck, times, out, model.gravity, model.time.output_every, wall_time=wall,
                     meta={"compile_time": compile_time})
     bad = ~np.isfinite(out).all(axis=1)
     if bad.any():

@@ -139,7 +139,9 @@ _card(104, "debugging switches, windows 1-3", "debugging", [
     F(7, "windows[2].start_time", NUMBER, "inferred", "time"),
     F(8, "windows[2].levels", WORD, "defined", "text", "switches 1-8 only"),
     F(9, "final_evaluation_only", INTEGER, "confirmed", "switch", "slide 13-24: 1. limits printout to the final Runge-Kutta evaluation"),
-], note="Example 2 prints from 0 to 3 ms and from 198 ms on; the OCR of its 104 card is beyond recovery.")
+], note="Example 2 prints from 0 to 3 ms and from 198 ms on. The OCR of its 104 card ends "
+        "'00000000198. 555555551.', the shape of fields 6-9 here (window 2 levels, window 3 from 198 ms, "
+        "its levels, field 9 = 1.); the level digits themselves are beyond recovery.")
 _card(105, "debugging switches, windows 4-5 and packing dictionary", "debugging", [
     F(1, "windows[3].start_time", NUMBER, "defined", "time"),
     F(2, "windows[3].levels", NAME, "defined", "text"),

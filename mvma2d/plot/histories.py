@@ -13,7 +13,7 @@ from mvma2d.results import categories  # noqa: E402
 from mvma2d.results.result import title_lines  # noqa: E402
 
 
-def plot_category(result, category, *, columns=None, units=None, ncols=3, figsize=None):
+def plot_category(result, category, *, columns=None, units=None, every_step=False, ncols=3, figsize=None):
     """Small multiples of a category's columns against time.
 
     Parameters
@@ -23,6 +23,8 @@ def plot_category(result, category, *, columns=None, units=None, ncols=3, figsiz
     columns : list of str, optional
         Column names to draw; all but time by default.
     units : {None, 'english', 'metric', 'si'}
+    every_step : bool
+        Draw every integration step (categories recorded that finely).
     ncols : int
         Panels per row.
 
@@ -31,7 +33,7 @@ def plot_category(result, category, *, columns=None, units=None, ncols=3, figsiz
     matplotlib.figure.Figure
     """
     n = categories.lookup(category)
-    table = result.table(n, units=units)
+    table = result.table(n, units=units, every_step=every_step)
     time = table.columns[0]
     columns = [c for c in table.columns[1:]] if columns is None else list(columns)
     nrows = math.ceil(len(columns) / ncols)

@@ -25,13 +25,15 @@ class Result:
     ----------
     deck : Deck
         The input, as simulated.
-    time : ndarray
-        Output times [s].
-    vehicle : ndarray, shape (n, 9)
-        Vehicle origin motion at the output times, SI, columns as
+    step_time : ndarray
+        Time of every integration step [s].
+    step_vehicle : ndarray, shape (n, 9)
+        Vehicle origin motion at every step, SI, columns as
         ``mvma2d.core.vehicle`` names them.
     gravity : float
         Acceleration due to gravity used [m/s^2].
+    output_every : int
+        Integration steps per output step (tables sample every this many).
     completed : bool
         False if the run stopped early; ``message`` then says why.
     wall_time : float
@@ -39,13 +41,24 @@ class Result:
     """
 
     deck: Deck
-    time: np.ndarray
-    vehicle: np.ndarray
+    step_time: np.ndarray
+    step_vehicle: np.ndarray
     gravity: float
+    output_every: int = 1
     completed: bool = True
     message: str = ""
     wall_time: float = 0.0
     meta: dict = field(default_factory=dict)
+
+    @property
+    def time(self) -> np.ndarray:
+        """Output times [s] (every ``output_every``-th step)."""
+        return self.step_time[:: self.output_every]
+
+    @property
+    def vehicle(self) -> np.ndarray:
+        """Vehicle motion at the output times (SI)."""
+        return self.step_vehicle[:: self.output_every]
 
     @property
     def categories(self) -> list[int]:
@@ -53,7 +66,7 @@ class Result:
         off = set(self.deck.not_recorded)
         return [c for c in sorted(BUILDERS) if c not in off]
 
-    def table(self, category, *, units: str | None = None) -> pd.DataFrame:
+    def table(self, category, *, units: str | None = None, every_step: bool = False) -> pd.DataFrame:
         """One output category as a DataFrame.
 
         Parameters
@@ -62,6 +75,9 @@ class Result:
             Category number (0-50) or title, e.g. ``1`` or ``"Vehicle Response"``.
         units : {None, 'english', 'metric', 'si'}
             None takes the deck's output unit system. Time is in ms.
+        every_step : bool
+            Rows at every integration step instead of every output step, for
+            the categories recorded that finely (category 1).
         """
         n = categories.lookup(category)
         if n in self.deck.not_recorded:
@@ -70,7 +86,7 @@ class Result:
         if n not in BUILDERS:
             raise KeyError(f"category {n} ({categories.TITLES[n]}) is not computed by this version of "
                            f"mvma2d; available: {self.categories}")
-        return BUILDERS[n](self, display_system(self.deck, units))
+        return BUILDERS[n](self, display_system(self.deck, units), every_step)
 
     def to_csv(self, folder, *, units: str | None = None) -> list[Path]:
         """Write one CSV per available category into ``folder``; return the paths.
@@ -98,7 +114,8 @@ class Result:
         path = Path(path)
         meta = dict(self.meta, format=FORMAT_VERSION, completed=self.completed, message=self.message,
                     wall_time=self.wall_time, gravity=self.gravity)
-        np.savez_compressed(path, time=self.time, vehicle=self.vehicle,
+        meta["output_every"] = self.output_every
+        np.savez_compressed(path, step_time=self.step_time, step_vehicle=self.step_vehicle,
                             deck=np.array(write_toml(self.deck)), meta=np.array(json.dumps(meta)))
         return path if path.suffix == ".npz" else path.with_suffix(path.suffix + ".npz")
 
@@ -123,7 +140,7 @@ def load_result(path) -> Result:
         errors = [i for i in issues if i.severity == "error"]
         if errors:
             raise DeckError(errors)
-        return Result(deck, data["time"].copy(), data["vehicle"].copy(), meta["gravity"],
-                      meta["completed"], meta["message"], meta["wall_time"],
-                      {k: v for k, v in meta.items()
-                       if k not in ("format", "completed", "message", "wall_time", "gravity")})
+        known = ("format", "completed", "message", "wall_time", "gravity", "output_every")
+        return Result(deck, data["step_time"].copy(), data["step_vehicle"].copy(), meta["gravity"],
+                      meta["output_every"], meta["completed"], meta["message"], meta["wall_time"],
+                      {k: v for k, v in meta.items() if k not in known})

@@ -35,9 +35,15 @@ def _edit(values: np.ndarray, minimum_si: float) -> np.ndarray:
     return out
 
 
-def vehicle_response(result, system: str) -> pd.DataFrame:
-    """Category 1 as Figure 13-18 prints it."""
-    v = result.vehicle
+def time_ms(seconds: np.ndarray) -> np.ndarray:
+    """Times in ms, free of the float noise of step counting (175 * 0.001 s is not 0.175 s)."""
+    return np.round(seconds * 1e3, 9)
+
+
+def vehicle_response(result, system: str, every_step: bool = False) -> pd.DataFrame:
+    """Category 1 as Figure 13-18 prints it (or at every integration step)."""
+    v = result.step_vehicle if every_step else result.vehicle
+    seconds = result.step_time if every_step else result.time
     g = result.gravity
     edit = result.deck.controls.acceleration_edit_minimum * g
     if system == "si":
@@ -51,7 +57,7 @@ def vehicle_response(result, system: str) -> pd.DataFrame:
         acc, au = g, "g"
         angle, angu = np.pi / 180.0, "deg"
     cols = {
-        "time [ms]": result.time * 1e3,
+        "time [ms]": time_ms(seconds),
         f"horizontal displacement [{lu}]": v[:, cv.X] / length,
         f"horizontal velocity [{su}]": v[:, cv.VX] / speed,
         f"horizontal acceleration [{au}]": _edit(v[:, cv.AX], edit) / acc,
@@ -65,5 +71,25 @@ def vehicle_response(result, system: str) -> pd.DataFrame:
     return pd.DataFrame(cols)
 
 
-#: category -> builder(result, system) -> DataFrame
+#: category -> builder(result, system, every_step) -> DataFrame
 BUILDERS = {1: vehicle_response}
+
+
+def crash_pulse(result) -> dict:
+    """The pulse as slide 13-6 describes it: impact velocity, delta-V, peak acceleration, crush.
+
+    From the vehicle motion at every integration step, in the deck's output
+    units (velocity in mph or km/h, crush in in or cm).
+    """
+    t = vehicle_response(result, display_system(result.deck, None), every_step=True)
+    x, v, a = t.columns[1], t.columns[2], t.columns[3]
+    k = int(t[a].abs().to_numpy().argmax())
+    return {
+        "impact velocity": float(t[v].iloc[0]),
+        "delta-V": float(t[v].iloc[0] - t[v].min()),
+        "peak acceleration": float(t[a].iloc[k]),
+        "peak time": float(t["time [ms]"].iloc[k]),
+        "crush": float(t[x].max() - t[x].iloc[0]),
+        "velocity unit": v.split("[")[1].rstrip("]"),
+        "length unit": x.split("[")[1].rstrip("]"),
+    }

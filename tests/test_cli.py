@@ -1,0 +1,87 @@
+"""The command line: run, check, echo, convert; and the safety of the results folder."""
+
+import pandas as pd
+import pytest
+
+from mvma2d.cli import MANIFEST, main
+from tests.conftest import DECKS
+
+EXAMPLE_1 = str(DECKS / "tutorial_example_1.dat")
+
+
+def test_run_writes_tables_figures_summary_and_result(tmp_path, capsys):
+    out = tmp_path / "ex1"
+    assert main(["run", EXAMPLE_1, "--out", str(out)]) == 0
+    said = capsys.readouterr().out
+    assert f"to {out}/" in said and "MVMA 2-D TUTORIAL EXAMPLE #1" in said
+    names = sorted(p.name for p in out.iterdir())
+    assert names == sorted([MANIFEST, "01_vehicle_response.csv", "01_vehicle_response.png",
+                            "summary.txt", "result.npz"])
+    table = pd.read_csv(out / "01_vehicle_response.csv", comment="#")
+    assert len(table) == 41
+    assert (out / "01_vehicle_response.png").stat().st_size > 10_000
+
+
+def test_run_again_replaces_its_own_files(tmp_path):
+    out = tmp_path / "ex1"
+    assert main(["run", EXAMPLE_1, "--out", str(out)]) == 0
+    assert main(["run", EXAMPLE_1, "--out", str(out)]) == 0
+
+
+def test_run_refuses_a_folder_with_other_files(tmp_path, capsys):
+    out = tmp_path / "mine"
+    out.mkdir()
+    (out / "notes.txt").write_text("keep me")
+    assert main(["run", EXAMPLE_1, "--out", str(out)]) == 1
+    assert "did not write (notes.txt)" in capsys.readouterr().err
+    assert sorted(p.name for p in out.iterdir()) == ["notes.txt"]
+    assert main(["run", EXAMPLE_1, "--out", str(out), "--force"]) == 0
+    assert (out / "notes.txt").read_text() == "keep me"
+    assert main(["run", EXAMPLE_1, "--out", str(out)]) == 1  # still foreign without --force
+
+
+def test_run_on_a_broken_deck_reports_and_writes_nothing(tmp_path, capsys):
+    bad = tmp_path / "bad.dat"
+    bad.write_text((DECKS / "tutorial_example_1.dat").read_text().replace(".0254   .0951", "-.0254  .0951"))
+    out = tmp_path / "out"
+    assert main(["run", str(bad), "--out", str(out)]) == 1
+    err = capsys.readouterr().err
+    assert "card 203, field 1" in err and "masses must be positive" in err
+    assert not out.exists()
+
+
+def test_check_lists_errors_and_warnings(capsys):
+    assert main(["check", EXAMPLE_1]) == 0
+    said = capsys.readouterr().out
+    assert "0 errors" in said and "warning: material 'CHESTMATL'" in said
+
+
+def test_echo_prints_every_card(capsys):
+    assert main(["echo", EXAMPLE_1]) == 0
+    lines = capsys.readouterr().out.splitlines()
+    assert any(" 602 *23." in line for line in lines)
+    assert any(" 1600 *" in line for line in lines)
+
+
+def test_convert_both_ways_and_never_overwrites(tmp_path, capsys):
+    toml = tmp_path / "ex1.toml"
+    back = tmp_path / "ex1.dat"
+    assert main(["convert", EXAMPLE_1, str(toml)]) == 0
+    assert main(["convert", str(toml), str(back)]) == 0
+    assert main(["convert", str(toml), str(back)]) == 1
+    assert "exists" in capsys.readouterr().err
+    assert main(["convert", str(toml), str(back), "--force"]) == 0
+    assert main(["echo", str(toml)]) == 0
+
+
+def test_missing_file_is_a_message_not_a_traceback(tmp_path, capsys):
+    assert main(["check", str(tmp_path / "nope.dat")]) == 1
+    assert "cannot read the deck" in capsys.readouterr().err
+    assert main(["run", str(tmp_path / "nope.dat")]) == 1
+
+
+@pytest.mark.parametrize("argv", [[], ["frobnicate"]])
+def test_usage_errors(argv):
+    with pytest.raises(SystemExit) as exc:
+        main(argv)
+    assert exc.value.code == 2
