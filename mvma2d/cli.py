@@ -124,14 +124,20 @@ def summary(result, deck_path) -> str:
     return "\n".join(lines) + "\n"
 
 
+def _read_text(path: Path) -> str | None:
+    try:
+        return path.read_text(encoding="utf-8", errors="replace")
+    except OSError as exc:
+        print(f"{path}: cannot read the deck: {exc.strerror}", file=sys.stderr)
+        return None
+
+
 def cmd_check(args) -> int:
     from mvma2d.io.decks import parse_deck
 
     path = Path(args.deck)
-    try:
-        text = path.read_text(encoding="utf-8", errors="replace")
-    except OSError as exc:
-        print(f"{path}: cannot read the deck: {exc.strerror}", file=sys.stderr)
+    text = _read_text(path)
+    if text is None:
         return 1
     _, issues = parse_deck(text, str(path))
     for issue in issues:
@@ -147,10 +153,8 @@ def cmd_echo(args) -> int:
     from mvma2d.io.decks import deck_text, looks_like_toml
 
     path = Path(args.deck)
-    try:
-        text = path.read_text(encoding="utf-8", errors="replace")
-    except OSError as exc:
-        print(f"{path}: cannot read the deck: {exc.strerror}", file=sys.stderr)
+    text = _read_text(path)
+    if text is None:
         return 1
     if looks_like_toml(text):
         deck = _load(path)

@@ -9,7 +9,8 @@ from pathlib import Path
 from mvma2d.deck.model import Deck
 from mvma2d.deck.validate import validate
 from mvma2d.errors import DeckError, DeckIssue, DeckWarning
-from mvma2d.io.cards import read_cards, write_cards
+from mvma2d.io.card_writer import write_cards
+from mvma2d.io.cards import read_cards
 from mvma2d.io.text import read_toml, write_toml
 
 _TOML_LINE = re.compile(r"^\s*(\[|[A-Za-z_][\w.\-\"]*\s*=)")

@@ -8,13 +8,13 @@ from hypothesis import strategies as st
 
 from mvma2d.deck import model as m
 from mvma2d.io.card_layout import LAYOUTS, cards_markdown
+from mvma2d.io.card_writer import write_cards
 from mvma2d.io.cards import (
     echo,
     format_number,
     parse_category_list,
     parse_number,
     read_cards,
-    write_cards,
 )
 from tests.conftest import DECKS, ROOT
 
@@ -178,3 +178,12 @@ def test_cards_reference_covers_every_card_the_tutorial_mentions(reference):
     assert len(numbers) > 120
     missing = sorted(n for n in numbers if n not in LAYOUTS)
     assert missing == []
+
+
+def test_names_longer_than_their_columns_are_reported():
+    d = m.Deck()
+    d.ellipses["A NAME LONGER THAN SIXTEEN"] = m.Ellipse(material="", link=1)
+    d.materials["MAT"] = m.Material("ellipse", static_curve="LONGCURVE")
+    _, lossy = write_cards(d)
+    assert any("'A NAME LONGER THAN SIXTEEN' is longer than its 16 columns" in x for x in lossy)
+    assert any("card 222 field 7: name 'LONGCURVE' is longer than its 8 columns" in x for x in lossy)
