@@ -10,6 +10,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from mvma2d.core import layout as L
 from mvma2d.deck import units
 from mvma2d.deck.model import Deck, Table
 
@@ -57,6 +58,9 @@ class Model:
     gravity: float          # m/s^2
     time: TimeControl
     vehicle: VehicleArrays
+    linkage: np.ndarray     # (N_LINKAGE,) indexed by layout.P_*
+    q0: np.ndarray          # (14,) initial generalized coordinates, inertial frame
+    qd0: np.ndarray         # (14,) their rates
 
 
 def gravity_si(deck: Deck) -> float:
@@ -104,6 +108,77 @@ def vehicle_arrays(deck: Deck) -> VehicleArrays:
     )
 
 
+_LINKAGE_FIELDS = {
+    L.P_NECK_MASS: ("neck_mass", "mass"),
+    L.P_NECK_UPPER_FRACTION: ("neck_mass_upper_fraction", "mass_fraction"),
+    L.P_UPPER_NECK_OFFSET: ("upper_neck_offset", "length"),
+    L.P_HEAD_CM_TO_UPPER_NECK: ("head_cm_to_upper_neck", "length"),
+    L.P_UPPER_TORSO_CM_TO_LOWER_NECK: ("upper_torso_cm_to_lower_neck", "length"),
+    L.P_UPPER_TORSO_LENGTH: ("upper_torso_length", "length"),
+    L.P_UPPER_SPINE_TO_MIDDLE_CM: ("upper_spine_to_middle_torso_cm", "length"),
+    L.P_MIDDLE_TORSO_LENGTH: ("middle_torso_length", "length"),
+    L.P_LOWER_SPINE_TO_LOWER_CM: ("lower_spine_to_lower_torso_cm", "length"),
+    L.P_LOWER_TORSO_LENGTH: ("lower_torso_length", "length"),
+    L.P_HIP_TO_UPPER_LEG_CM: ("hip_to_upper_leg_cm", "length"),
+    L.P_UPPER_LEG_LENGTH: ("upper_leg_length", "length"),
+    L.P_KNEE_TO_LOWER_LEG_CM: ("knee_to_lower_leg_cm", "length"),
+    L.P_SHOULDER_REST_X: ("shoulder_rest_x", "length"),
+    L.P_SHOULDER_REST_Z: ("shoulder_rest_z", "length"),
+    L.P_SHOULDER_TO_UPPER_ARM_CM: ("shoulder_to_upper_arm_cm", "length"),
+    L.P_UPPER_ARM_LENGTH: ("upper_arm_length", "length"),
+    L.P_ELBOW_TO_LOWER_ARM_CM: ("elbow_to_lower_arm_cm", "length"),
+}
+
+
+def linkage_parameters(deck: Deck) -> np.ndarray:
+    """Body linkage data (cards 201-204) in SI, indexed by layout.P_*."""
+    system = deck.controls.units
+    b = deck.body
+    p = np.zeros(L.N_LINKAGE)
+    p[L.P_MASS:L.P_MASS + 8] = np.asarray(b.masses, dtype=np.float64) * units.to_si("mass", system)
+    p[L.P_INERTIA:L.P_INERTIA + 8] = (np.asarray(b.moments_of_inertia, dtype=np.float64)
+                                      * units.to_si("inertia", system))
+    for index, (name, kind) in _LINKAGE_FIELDS.items():
+        p[index] = getattr(b, name) * units.to_si(kind, system)
+    p[L.P_GRAVITY] = gravity_si(deck)
+    return p
+
+
+def initial_state(deck: Deck, vehicle: VehicleArrays) -> tuple[np.ndarray, np.ndarray]:
+    """Cards 301-304 (relative to the vehicle) as inertial coordinates and rates.
+
+    Positions: r = r_O + x i_v + z k_v with the vehicle axes i_v = e(pitch),
+    k_v = n(pitch); angles add the pitch. Rates add the vehicle's: the
+    occupant starts moving with the compartment.
+    """
+    system = deck.controls.units
+    ini = deck.initial
+    length = units.to_si("length", system)
+    speed = units.to_si("velocity", system)
+    th, w = vehicle.theta0, vehicle.omega0
+    c, s = math.cos(th), math.sin(th)
+    ex, ez, nx, nz = c, -s, s, c
+    x, z = ini.x2 * length, ini.z2 * length
+    xd, zd = ini.x2_rate * speed, ini.z2_rate * speed
+    q = np.zeros(L.NQ)
+    qd = np.zeros(L.NQ)
+    q[L.X2] = vehicle.x0 + x * ex + z * nx
+    q[L.Z2] = vehicle.z0 + x * ez + z * nz
+    # d/dt(x e + z n) = xd e + zd n + w (-x n + z e)
+    qd[L.X2] = vehicle.vx0 + xd * ex + zd * nx + w * (-x * nx + z * ex)
+    qd[L.Z2] = vehicle.vz0 + xd * ez + zd * nz + w * (-x * nz + z * ez)
+    angles = np.radians(np.asarray(ini.angles, dtype=np.float64))
+    rates = np.radians(np.asarray(ini.angular_velocities, dtype=np.float64))
+    q[L.TH1:L.THN + 1] = angles + th
+    qd[L.TH1:L.THN + 1] = rates + w
+    q[L.LN], qd[L.LN] = ini.neck_length * length, ini.neck_length_rate * speed
+    q[L.XS], qd[L.XS] = ini.shoulder_x * length, ini.shoulder_x_rate * speed
+    q[L.ZS], qd[L.ZS] = ini.shoulder_z * length, ini.shoulder_z_rate * speed
+    return q, qd
+
+
 def pack(deck: Deck) -> Model:
     """Deck -> Model (SI arrays). The deck must have passed validation."""
-    return Model(gravity_si(deck), time_control(deck), vehicle_arrays(deck))
+    vehicle = vehicle_arrays(deck)
+    q0, qd0 = initial_state(deck, vehicle)
+    return Model(gravity_si(deck), time_control(deck), vehicle, linkage_parameters(deck), q0, qd0)

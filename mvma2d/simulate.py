@@ -64,7 +64,8 @@ def simulate(deck: Deck, *, progress: Callable[[float], None] | None = None) -> 
     start = _time.perf_counter()
     cv.vehicle_motion(times, *args, out)
     wall = _time.perf_counter() - start
-    result = Result(deck, times, out, model.gravity, model.time.output_every, wall_time=wall,
+    result = Result(deck, {"step_time": times, "step_vehicle": out}, model.gravity, model.time.output_every,
+                    wall_time=wall,
                     meta={"compile_time": compile_time})
     bad = ~np.isfinite(out).all(axis=1)
     if bad.any():

@@ -25,15 +25,16 @@ class Result:
     ----------
     deck : Deck
         The input, as simulated.
-    step_time : ndarray
-        Time of every integration step [s].
-    step_vehicle : ndarray, shape (n, 9)
-        Vehicle origin motion at every step, SI, columns as
-        ``mvma2d.core.vehicle`` names them.
+    histories : dict of str to ndarray
+        Named SI histories. ``step_time`` [s] and ``step_vehicle`` (n, 9; columns
+        as ``mvma2d.core.vehicle`` names them) hold every integration step;
+        occupant histories (``q``, ``qd``, ``qdd``, ...) every output step,
+        ``mu`` (head, chest, hip accelerations) every step, as the original's
+        MU file.
     gravity : float
         Acceleration due to gravity used [m/s^2].
     output_every : int
-        Integration steps per output step (tables sample every this many).
+        Integration steps per output step.
     completed : bool
         False if the run stopped early; ``message`` then says why.
     wall_time : float
@@ -41,14 +42,23 @@ class Result:
     """
 
     deck: Deck
-    step_time: np.ndarray
-    step_vehicle: np.ndarray
+    histories: dict
     gravity: float
     output_every: int = 1
     completed: bool = True
     message: str = ""
     wall_time: float = 0.0
     meta: dict = field(default_factory=dict)
+
+    @property
+    def step_time(self) -> np.ndarray:
+        """Time of every integration step reached [s]."""
+        return self.histories["step_time"]
+
+    @property
+    def step_vehicle(self) -> np.ndarray:
+        """Vehicle motion at every step (SI)."""
+        return self.histories["step_vehicle"]
 
     @property
     def time(self) -> np.ndarray:
@@ -115,8 +125,8 @@ class Result:
         meta = dict(self.meta, format=FORMAT_VERSION, completed=self.completed, message=self.message,
                     wall_time=self.wall_time, gravity=self.gravity)
         meta["output_every"] = self.output_every
-        np.savez_compressed(path, step_time=self.step_time, step_vehicle=self.step_vehicle,
-                            deck=np.array(write_toml(self.deck)), meta=np.array(json.dumps(meta)))
+        arrays = {f"h_{name}": value for name, value in self.histories.items()}
+        np.savez_compressed(path, deck=np.array(write_toml(self.deck)), meta=np.array(json.dumps(meta)), **arrays)
         return path if path.suffix == ".npz" else path.with_suffix(path.suffix + ".npz")
 
 
@@ -141,6 +151,7 @@ def load_result(path) -> Result:
         if errors:
             raise DeckError(errors)
         known = ("format", "completed", "message", "wall_time", "gravity", "output_every")
-        return Result(deck, data["step_time"].copy(), data["step_vehicle"].copy(), meta["gravity"],
+        histories = {key[2:]: data[key].copy() for key in data.files if key.startswith("h_")}
+        return Result(deck, histories, meta["gravity"],
                       meta["output_every"], meta["completed"], meta["message"], meta["wall_time"],
                       {k: v for k, v in meta.items() if k not in known})

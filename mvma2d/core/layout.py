@@ -1,0 +1,100 @@
+"""Named indices of every array the core shares with ``mvma2d.pack``: defined here only.
+
+Generalized coordinates (Module 7): upper torso centre of mass X2, Z2 (inertial,
+x forward, z down), link angles theta1-theta8 and theta_n (counterclockwise as
+the tutorial draws them: a direction at angle th is (cos th, -sin th)), neck
+length Ln, shoulder excursion xs, zs in the upper torso frame. SI: m, rad.
+"""
+
+# generalized coordinates
+X2, Z2 = 0, 1
+TH1, TH2, TH3, TH4, TH5, TH6, TH7, TH8 = 2, 3, 4, 5, 6, 7, 8, 9
+THN, LN, XS, ZS = 10, 11, 12, 13
+NQ = 14
+
+# bodies, in the tutorial's order; body b's angle is coordinate TH1 + b
+HEAD, UPPER_TORSO, MIDDLE_TORSO, LOWER_TORSO, UPPER_LEG, LOWER_LEG, UPPER_ARM, LOWER_ARM = range(8)
+NB = 8
+
+# linkage parameters (SI)
+P_MASS = 0                       # 8 body masses
+P_INERTIA = 8                    # 8 moments of inertia about the centres of mass
+P_NECK_MASS = 16
+P_NECK_UPPER_FRACTION = 17       # fraction of the neck mass at the upper neck joint
+P_UPPER_NECK_OFFSET = 18         # C: upper neck joint rearward of the head axis
+P_HEAD_CM_TO_UPPER_NECK = 19     # l1
+P_UPPER_TORSO_CM_TO_LOWER_NECK = 20  # l2
+P_UPPER_TORSO_LENGTH = 21        # lower neck joint to upper spine joint
+P_UPPER_SPINE_TO_MIDDLE_CM = 22
+P_MIDDLE_TORSO_LENGTH = 23
+P_LOWER_SPINE_TO_LOWER_CM = 24
+P_LOWER_TORSO_LENGTH = 25
+P_HIP_TO_UPPER_LEG_CM = 26
+P_UPPER_LEG_LENGTH = 27
+P_KNEE_TO_LOWER_LEG_CM = 28
+P_SHOULDER_REST_X = 29           # joint 9 from the upper torso centre of mass, upper torso frame
+P_SHOULDER_REST_Z = 30
+P_SHOULDER_TO_UPPER_ARM_CM = 31
+P_UPPER_ARM_LENGTH = 32
+P_ELBOW_TO_LOWER_ARM_CM = 33
+P_GRAVITY = 34                   # m/s^2, acting along +z
+N_LINKAGE = 35
+
+# body joints: relative angle psi (Module 2: positive when the link nearer the
+# head is counterclockwise from its in-line orientation)
+#   1 head-neck       th1 - thn          5 hip       th4 - th5 - pi
+#   2 neck-torso      thn - th2          6 knee      th5 - th6
+#   3 upper spine     th2 - th3          7 shoulder  th2 - th7 - pi
+#   4 lower spine     th3 - th4          8 elbow     th7 - th8
+NJ = 8
+
+# one joint resistance set (cards 205-212, 215, 216, 217, 238, 239)
+J_STOP_LINEAR, J_STOP_QUADRATIC, J_STOP_CUBIC = 0, 1, 2   # N-m/rad^n
+J_ELASTIC = 3            # N-m/rad
+J_FRICTION = 4           # N-m
+J_THRESHOLD = 5          # rad/s
+J_UPPER_STOP, J_LOWER_STOP = 6, 7  # rad
+J_R_RATIO = 8
+J_VISCOUS = 9            # N-m-s/rad
+J_NATURAL = 10           # rad
+N_JOINT = 11
+
+# ---------------------------------------------------------------------------
+# Added for mvma2d.core.joints: neck axial, shoulder and muscle parameter rows,
+# the path-dependent state those elements carry, and joint torque components.
+# ---------------------------------------------------------------------------
+
+# neck axial element (Module 3, slide 9): one row for elongation (card 213),
+# one for compression (card 242); F = -(k1 d + k2 d|d| + k3 d^3) - c dd/dt
+NA_LINEAR, NA_QUADRATIC, NA_CUBIC = 0, 1, 2   # N/m, N/m^2, N/m^3
+NA_DAMPING = 3                                # N-s/m
+N_NECK_AXIAL = 4
+
+# shoulder excursion of joint 7 from its rest point 9 (cards 214, 240)
+SH_LINEAR, SH_QUADRATIC, SH_CUBIC = 0, 1, 2   # N/m, N/m^2, N/m^3
+SH_DAMPING = 3                                # N-s/m
+SH_RADIUS = 4                                 # m, joint sinus circle
+SH_RESTITUTION = 5                            # R-ratio of the excess beyond the circle
+SH_C1, SH_S1, SH_C2, SH_S2 = 6, 7, 8, 9       # periodic factor of k1, k2, k3
+N_SHOULDER = 10
+
+# muscle Maxwell element (cards 227-237): k = a1 + a2 |M|, c = a3 |M|; the
+# activity table M(t) travels separately as (time, value) arrays
+MU_A1, MU_A2, MU_A3 = 0, 1, 2   # N-m/rad (or N/m), same per unit M, N-m-s/rad (or N-s/m) per unit M
+N_MUSCLE = 3
+# muscle sites (rows of the muscle parameter array), as mvma2d.deck.model.MUSCLE_SITES:
+# the eight body joints 0-7 (joint order above), then these three
+MS_SHOULDER_LINK, MS_SHOULDER_EXCURSION, MS_NECK_AXIAL = 8, 9, 10
+N_MUSCLE_SITE = 11
+
+# path-dependent state, updated once per accepted integration step
+JS_UPPER_MAX, JS_LOWER_MAX = 0, 1   # rad, largest penetration reached past the upper / lower stop (>= 0)
+N_JOINT_STATE = 2
+SHS_EXCESS_MAX = 0                  # m, largest excess reached beyond the sinus circle (>= 0)
+N_SHOULDER_STATE = 1
+MUS_DAMPER = 0                      # rad or m, elongation x_d of the Maxwell damper
+N_MUSCLE_STATE = 1
+
+# components of one joint torque (output categories 23-26)
+JT_ELASTIC, JT_STOP, JT_FRICTION, JT_VISCOUS = 0, 1, 2, 3
+N_JOINT_TORQUE = 4

@@ -1,0 +1,401 @@
+"""Kinematics and mass properties of the planar linkage (Modules 2, 3 and 7).
+
+Every point of the linkage is a chain of terms ``a * u(theta)`` added to the
+upper torso centre of mass ``(X2, Z2)``, where ``u`` is ``e(th) = (cos th,
+-sin th)`` or ``n(th) = (sin th, cos th)`` (the tutorial's counterclockwise
+angles with z down) and ``a`` is a constant length or a coordinate (the neck
+length, the shoulder excursion). For each point this module fills its
+position ``r``, its Jacobian ``J = dr/dq`` and its velocity-product term
+``gamma`` so that ``d2r/dt2 = J qdd + gamma``; from those come the mass matrix
+``M = sum m J^T J + sum I e_th e_th^T`` and ``h = sum m J^T gamma``, with the
+equations of motion ``M qdd + h = Q``.
+
+Body axes point from a body's centre of mass toward its distal end (toward
+the feet): ``i = -e(th), k = -n(th)`` for the head and torso, ``i = e(th),
+k = n(th)`` for legs and arms (verified against Figure 13-22's contact point).
+"""
+
+import math
+
+import numpy as np
+
+from mvma2d.core._jit import jit
+from mvma2d.core.layout import (
+    LN,
+    NQ,
+    P_ELBOW_TO_LOWER_ARM_CM,
+    P_GRAVITY,
+    P_HEAD_CM_TO_UPPER_NECK,
+    P_HIP_TO_UPPER_LEG_CM,
+    P_INERTIA,
+    P_KNEE_TO_LOWER_LEG_CM,
+    P_LOWER_SPINE_TO_LOWER_CM,
+    P_LOWER_TORSO_LENGTH,
+    P_MASS,
+    P_MIDDLE_TORSO_LENGTH,
+    P_NECK_MASS,
+    P_NECK_UPPER_FRACTION,
+    P_SHOULDER_REST_X,
+    P_SHOULDER_REST_Z,
+    P_SHOULDER_TO_UPPER_ARM_CM,
+    P_UPPER_ARM_LENGTH,
+    P_UPPER_LEG_LENGTH,
+    P_UPPER_NECK_OFFSET,
+    P_UPPER_SPINE_TO_MIDDLE_CM,
+    P_UPPER_TORSO_CM_TO_LOWER_NECK,
+    P_UPPER_TORSO_LENGTH,
+    TH1,
+    TH2,
+    TH3,
+    TH4,
+    TH5,
+    TH6,
+    TH7,
+    TH8,
+    THN,
+    X2,
+    XS,
+    Z2,
+    ZS,
+)
+
+# points: the eight centres of mass (in body order), then joints 1-9
+CM_HEAD, CM_UPPER_TORSO, CM_MIDDLE_TORSO, CM_LOWER_TORSO = 0, 1, 2, 3
+CM_UPPER_LEG, CM_LOWER_LEG, CM_UPPER_ARM, CM_LOWER_ARM = 4, 5, 6, 7
+J_UPPER_NECK, J_LOWER_NECK, J_UPPER_SPINE, J_LOWER_SPINE = 8, 9, 10, 11
+J_HIP, J_KNEE, J_SHOULDER, J_ELBOW, J_SHOULDER_REST = 12, 13, 14, 15, 16
+NP = 17
+
+#: Sign of the body axes relative to e(th), n(th): -1 for head and torso, +1 for limbs.
+AXIS_SIGN = np.array([-1.0, -1.0, -1.0, -1.0, 1.0, 1.0, 1.0, 1.0])
+
+_E, _N = 0, 1  # which unit vector a term uses
+
+
+@jit
+def _copy(src, dst, pos, jac, gam):
+    pos[dst, 0] = pos[src, 0]
+    pos[dst, 1] = pos[src, 1]
+    gam[dst, 0] = gam[src, 0]
+    gam[dst, 1] = gam[src, 1]
+    for k in range(NQ):
+        jac[dst, 0, k] = jac[src, 0, k]
+        jac[dst, 1, k] = jac[src, 1, k]
+
+
+@jit
+def _add(p, a, a_rate, a_col, kind, th_col, q, qd, pos, jac, gam):
+    """Add ``a * u(q[th_col])`` to point ``p``; ``a_col >= 0`` when ``a`` is coordinate ``a_col``."""
+    th = q[th_col]
+    w = qd[th_col]
+    c = math.cos(th)
+    s = math.sin(th)
+    if kind == _E:   # e = (c, -s), e' = (-s, -c), e'' = -e
+        ux, uz, dx, dz = c, -s, -s, -c
+    else:            # n = (s, c), n' = (c, -s) = e, n'' = -n
+        ux, uz, dx, dz = s, c, c, -s
+    pos[p, 0] += a * ux
+    pos[p, 1] += a * uz
+    jac[p, 0, th_col] += a * dx
+    jac[p, 1, th_col] += a * dz
+    gam[p, 0] += -a * w * w * ux + 2.0 * a_rate * w * dx
+    gam[p, 1] += -a * w * w * uz + 2.0 * a_rate * w * dz
+    if a_col >= 0:
+        jac[p, 0, a_col] += ux
+        jac[p, 1, a_col] += uz
+
+
+@jit
+def kinematics(params, q, qd, pos, jac, gam):
+    """Positions, Jacobians and velocity-product terms of the 17 linkage points.
+
+    Parameters
+    ----------
+    params : ndarray (N_LINKAGE,)
+        Linkage parameters (layout.P_*), SI.
+    q, qd : ndarray (14,)
+        Generalized coordinates and rates [m, rad, m/s, rad/s].
+    pos : ndarray (17, 2)
+        Filled with point positions [m] (inertial x, z).
+    jac : ndarray (17, 2, 14)
+        Filled with dr/dq.
+    gam : ndarray (17, 2)
+        Filled with the velocity-product accelerations (dJ/dt) qd [m/s^2].
+    """
+    pos[:] = 0.0
+    jac[:] = 0.0
+    gam[:] = 0.0
+    c2 = CM_UPPER_TORSO
+    pos[c2, 0] = q[X2]
+    pos[c2, 1] = q[Z2]
+    jac[c2, 0, X2] = 1.0
+    jac[c2, 1, Z2] = 1.0
+    l2 = params[P_UPPER_TORSO_CM_TO_LOWER_NECK]
+    # neck and head: j2 = c2 + l2 e(th2); j1 = j2 + Ln e(thn); c1 = j1 + l1 e(th1) + C n(th1)
+    _copy(c2, J_LOWER_NECK, pos, jac, gam)
+    _add(J_LOWER_NECK, l2, 0.0, -1, _E, TH2, q, qd, pos, jac, gam)
+    _copy(J_LOWER_NECK, J_UPPER_NECK, pos, jac, gam)
+    _add(J_UPPER_NECK, q[LN], qd[LN], LN, _E, THN, q, qd, pos, jac, gam)
+    _copy(J_UPPER_NECK, CM_HEAD, pos, jac, gam)
+    _add(CM_HEAD, params[P_HEAD_CM_TO_UPPER_NECK], 0.0, -1, _E, TH1, q, qd, pos, jac, gam)
+    _add(CM_HEAD, params[P_UPPER_NECK_OFFSET], 0.0, -1, _N, TH1, q, qd, pos, jac, gam)
+    # torso chain down to the hip: distal axes are -e(th)
+    _copy(c2, J_UPPER_SPINE, pos, jac, gam)
+    _add(J_UPPER_SPINE, -(params[P_UPPER_TORSO_LENGTH] - l2), 0.0, -1, _E, TH2, q, qd, pos, jac, gam)
+    _copy(J_UPPER_SPINE, CM_MIDDLE_TORSO, pos, jac, gam)
+    _add(CM_MIDDLE_TORSO, -params[P_UPPER_SPINE_TO_MIDDLE_CM], 0.0, -1, _E, TH3, q, qd, pos, jac, gam)
+    _copy(J_UPPER_SPINE, J_LOWER_SPINE, pos, jac, gam)
+    _add(J_LOWER_SPINE, -params[P_MIDDLE_TORSO_LENGTH], 0.0, -1, _E, TH3, q, qd, pos, jac, gam)
+    _copy(J_LOWER_SPINE, CM_LOWER_TORSO, pos, jac, gam)
+    _add(CM_LOWER_TORSO, -params[P_LOWER_SPINE_TO_LOWER_CM], 0.0, -1, _E, TH4, q, qd, pos, jac, gam)
+    _copy(J_LOWER_SPINE, J_HIP, pos, jac, gam)
+    _add(J_HIP, -params[P_LOWER_TORSO_LENGTH], 0.0, -1, _E, TH4, q, qd, pos, jac, gam)
+    # leg: distal axes e(th)
+    _copy(J_HIP, CM_UPPER_LEG, pos, jac, gam)
+    _add(CM_UPPER_LEG, params[P_HIP_TO_UPPER_LEG_CM], 0.0, -1, _E, TH5, q, qd, pos, jac, gam)
+    _copy(J_HIP, J_KNEE, pos, jac, gam)
+    _add(J_KNEE, params[P_UPPER_LEG_LENGTH], 0.0, -1, _E, TH5, q, qd, pos, jac, gam)
+    _copy(J_KNEE, CM_LOWER_LEG, pos, jac, gam)
+    _add(CM_LOWER_LEG, params[P_KNEE_TO_LOWER_LEG_CM], 0.0, -1, _E, TH6, q, qd, pos, jac, gam)
+    # shoulder: j9 = c2 + xr i2 + zr k2, j7 = j9 + xs i2 + zs k2 (i2 = -e, k2 = -n)
+    _copy(c2, J_SHOULDER_REST, pos, jac, gam)
+    _add(J_SHOULDER_REST, -params[P_SHOULDER_REST_X], 0.0, -1, _E, TH2, q, qd, pos, jac, gam)
+    _add(J_SHOULDER_REST, -params[P_SHOULDER_REST_Z], 0.0, -1, _N, TH2, q, qd, pos, jac, gam)
+    _copy(J_SHOULDER_REST, J_SHOULDER, pos, jac, gam)
+    _add_axis(J_SHOULDER, q[XS], qd[XS], XS, _E, q, qd, pos, jac, gam)
+    _add_axis(J_SHOULDER, q[ZS], qd[ZS], ZS, _N, q, qd, pos, jac, gam)
+    # arm
+    _copy(J_SHOULDER, CM_UPPER_ARM, pos, jac, gam)
+    _add(CM_UPPER_ARM, params[P_SHOULDER_TO_UPPER_ARM_CM], 0.0, -1, _E, TH7, q, qd, pos, jac, gam)
+    _copy(J_SHOULDER, J_ELBOW, pos, jac, gam)
+    _add(J_ELBOW, params[P_UPPER_ARM_LENGTH], 0.0, -1, _E, TH7, q, qd, pos, jac, gam)
+    _copy(J_ELBOW, CM_LOWER_ARM, pos, jac, gam)
+    _add(CM_LOWER_ARM, params[P_ELBOW_TO_LOWER_ARM_CM], 0.0, -1, _E, TH8, q, qd, pos, jac, gam)
+
+
+@jit
+def _add_axis(p, a, a_rate, a_col, kind, q, qd, pos, jac, gam):
+    """Add a coordinate times an upper torso axis (i2 = -e(th2) or k2 = -n(th2))."""
+    # -a u(th2): a negative coefficient whose coordinate column carries -u
+    _add(p, -a, -a_rate, -1, kind, TH2, q, qd, pos, jac, gam)
+    c = math.cos(q[TH2])
+    s = math.sin(q[TH2])
+    if kind == _E:
+        jac[p, 0, a_col] -= c
+        jac[p, 1, a_col] += s
+    else:
+        jac[p, 0, a_col] -= s
+        jac[p, 1, a_col] -= c
+
+
+@jit
+def _point_masses(params, masses):
+    """Mass at each point: body masses at their centres, the neck mass at joints 1 and 2."""
+    masses[:] = 0.0
+    for b in range(8):
+        masses[b] = params[P_MASS + b]
+    f = params[P_NECK_UPPER_FRACTION]
+    masses[J_UPPER_NECK] = f * params[P_NECK_MASS]
+    masses[J_LOWER_NECK] = (1.0 - f) * params[P_NECK_MASS]
+
+
+@jit
+def assemble(params, jac, gam, qd, M, h):
+    """Mass matrix and velocity-product terms from the point Jacobians.
+
+    Fills ``M`` (14, 14) and ``h`` (14,) so that ``M qdd + h = Q``.
+    """
+    M[:] = 0.0
+    h[:] = 0.0
+    f = params[P_NECK_UPPER_FRACTION]
+    for p in range(NP):
+        if p < 8:
+            mass = params[P_MASS + p]
+        elif p == J_UPPER_NECK:
+            mass = f * params[P_NECK_MASS]
+        elif p == J_LOWER_NECK:
+            mass = (1.0 - f) * params[P_NECK_MASS]
+        else:
+            continue
+        if mass == 0.0:
+            continue
+        for i in range(NQ):
+            jxi = jac[p, 0, i]
+            jzi = jac[p, 1, i]
+            if jxi == 0.0 and jzi == 0.0:
+                continue
+            h[i] += mass * (jxi * gam[p, 0] + jzi * gam[p, 1])
+            for j in range(i, NQ):
+                M[i, j] += mass * (jxi * jac[p, 0, j] + jzi * jac[p, 1, j])
+    for b in range(8):
+        M[TH1 + b, TH1 + b] += params[P_INERTIA + b]
+    for i in range(NQ):
+        for j in range(i + 1, NQ):
+            M[j, i] = M[i, j]
+
+
+@jit
+def gravity_forces(params, q, Q):
+    """Generalized gravity forces [N, N-m]: Q = sum m g dz/dq over every mass point."""
+    pos = np.empty((NP, 2))
+    jac = np.empty((NP, 2, NQ))
+    gam = np.empty((NP, 2))
+    kinematics(params, q, np.zeros(NQ), pos, jac, gam)
+    add_gravity(params, jac, Q, True)
+
+
+@jit
+def add_gravity(params, jac, Q, overwrite=False):
+    """Add (or write) the gravity generalized forces given the point Jacobians."""
+    if overwrite:
+        Q[:] = 0.0
+    g = params[P_GRAVITY]
+    f = params[P_NECK_UPPER_FRACTION]
+    for p in range(10):
+        if p < 8:
+            mass = params[P_MASS + p]
+        elif p == J_UPPER_NECK:
+            mass = f * params[P_NECK_MASS]
+        else:
+            mass = (1.0 - f) * params[P_NECK_MASS]
+        if mass == 0.0:
+            continue
+        for k in range(NQ):
+            Q[k] += mass * g * jac[p, 1, k]
+
+
+@jit
+def mass_matrix(params, q, qd, M, h):
+    """Mass matrix M and velocity-product terms h at a state (M qdd + h = Q)."""
+    pos = np.empty((NP, 2))
+    jac = np.empty((NP, 2, NQ))
+    gam = np.empty((NP, 2))
+    kinematics(params, q, qd, pos, jac, gam)
+    assemble(params, jac, gam, qd, M, h)
+
+
+@jit
+def solve(M, rhs, bound, x, L):
+    """Solve M x = rhs by Cholesky factorisation; return the first failing pivot or -1.
+
+    A pivot is singular when it falls below ``bound`` times its diagonal entry
+    (the deck's relative error bound, card 102 field 8). ``L`` is scratch (n, n).
+    """
+    n = M.shape[0]
+    for j in range(n):
+        s = M[j, j]
+        for k in range(j):
+            s -= L[j, k] * L[j, k]
+        if not s > bound * M[j, j]:
+            return j
+        d = math.sqrt(s)
+        L[j, j] = d
+        for i in range(j + 1, n):
+            t = M[i, j]
+            for k in range(j):
+                t -= L[i, k] * L[j, k]
+            L[i, j] = t / d
+    for i in range(n):
+        t = rhs[i]
+        for k in range(i):
+            t -= L[i, k] * x[k]
+        x[i] = t / L[i, i]
+    for i in range(n - 1, -1, -1):
+        t = x[i]
+        for k in range(i + 1, n):
+            t -= L[k, i] * x[k]
+        x[i] = t / L[i, i]
+    return -1
+
+
+@jit
+def point(p_base, body, xi, zeta, q, qd, pos, jac, gam, r, J, g):
+    """A body-fixed point ``xi i_b + zeta k_b`` from point ``p_base`` (usually the body's centre of mass).
+
+    Fills r (2,), J (2, 14) and g (2,) for the point, from the linkage
+    kinematics already computed in pos, jac, gam.
+    """
+    th_col = TH1 + body
+    th = q[th_col]
+    w = qd[th_col]
+    sign = AXIS_SIGN[body]
+    c = math.cos(th)
+    s = math.sin(th)
+    # offset = sign * (xi e + zeta n); its derivative sign * (xi e' + zeta n')
+    ox = sign * (xi * c + zeta * s)
+    oz = sign * (-xi * s + zeta * c)
+    dx = sign * (-xi * s + zeta * c)
+    dz = sign * (-xi * c - zeta * s)
+    r[0] = pos[p_base, 0] + ox
+    r[1] = pos[p_base, 1] + oz
+    for k in range(NQ):
+        J[0, k] = jac[p_base, 0, k]
+        J[1, k] = jac[p_base, 1, k]
+    J[0, th_col] += dx
+    J[1, th_col] += dz
+    g[0] = gam[p_base, 0] - w * w * ox
+    g[1] = gam[p_base, 1] - w * w * oz
+
+
+@jit
+def add_point_force(J, fx, fz, Q):
+    """Q += J^T F for a force (fx, fz) [N] at a point with Jacobian J."""
+    for k in range(NQ):
+        Q[k] += J[0, k] * fx + J[1, k] * fz
+
+
+@jit
+def relative_angles(q, qd, psi, psid):
+    """The eight relative joint angles and rates (see layout.py for the definitions)."""
+    pi = math.pi
+    psi[0] = q[TH1] - q[THN]
+    psi[1] = q[THN] - q[TH2]
+    psi[2] = q[TH2] - q[TH3]
+    psi[3] = q[TH3] - q[TH4]
+    psi[4] = q[TH4] - q[TH5] - pi
+    psi[5] = q[TH5] - q[TH6]
+    psi[6] = q[TH2] - q[TH7] - pi
+    psi[7] = q[TH7] - q[TH8]
+    psid[0] = qd[TH1] - qd[THN]
+    psid[1] = qd[THN] - qd[TH2]
+    psid[2] = qd[TH2] - qd[TH3]
+    psid[3] = qd[TH3] - qd[TH4]
+    psid[4] = qd[TH4] - qd[TH5]
+    psid[5] = qd[TH5] - qd[TH6]
+    psid[6] = qd[TH2] - qd[TH7]
+    psid[7] = qd[TH7] - qd[TH8]
+
+
+#: coordinate of the link nearer the head (a) and nearer the feet (b) at each joint
+JOINT_A = np.array([TH1, THN, TH2, TH3, TH4, TH5, TH2, TH7])
+JOINT_B = np.array([THN, TH2, TH3, TH4, TH5, TH6, TH7, TH8])
+
+
+@jit
+def add_joint_torque(joint, torque, Q):
+    """A joint torque [N-m] that tends to increase the relative angle: +T on link a, -T on link b."""
+    Q[JOINT_A[joint]] += torque
+    Q[JOINT_B[joint]] -= torque
+
+
+@jit
+def point_motion(params, Q, QD, QDD, pos_out, vel_out, acc_out):
+    """Position, velocity and acceleration of the 17 points for every recorded row.
+
+    Q, QD, QDD : (n, 14); pos_out, vel_out, acc_out : (n, 17, 2), inertial SI.
+    """
+    pos = np.empty((NP, 2))
+    jac = np.empty((NP, 2, NQ))
+    gam = np.empty((NP, 2))
+    for row in range(Q.shape[0]):
+        kinematics(params, Q[row], QD[row], pos, jac, gam)
+        for p in range(NP):
+            for c in range(2):
+                v = 0.0
+                a = gam[p, c]
+                for k in range(NQ):
+                    v += jac[p, c, k] * QD[row, k]
+                    a += jac[p, c, k] * QDD[row, k]
+                pos_out[row, p, c] = pos[p, c]
+                vel_out[row, p, c] = v
+                acc_out[row, p, c] = a
