@@ -61,6 +61,7 @@ class Model:
     linkage: np.ndarray     # (N_LINKAGE,) indexed by layout.P_*
     q0: np.ndarray          # (14,) initial generalized coordinates, inertial frame
     qd0: np.ndarray         # (14,) their rates
+    forces: ForceModel
 
 
 def gravity_si(deck: Deck) -> float:
@@ -108,6 +109,147 @@ def vehicle_arrays(deck: Deck) -> VehicleArrays:
     )
 
 
+@dataclass
+class ForceModel:
+    """Joints, neck, shoulder, muscles and the head force, SI, for ``core.integrate``."""
+
+    joints: np.ndarray       # (N_JOINT_ROWS, N_JOINT): eight joints, then the neck extension sets
+    neck: np.ndarray         # (2, N_NECK_AXIAL): elongation, compression
+    shoulder: np.ndarray     # (N_SHOULDER,)
+    muscles: np.ndarray      # (N_MUSCLE_SITE, N_MUSCLE)
+    muscle_time: np.ndarray  # activity tables of all sites, concatenated [s]
+    muscle_value: np.ndarray  # [N-m or N]
+    muscle_start: np.ndarray  # (N_MUSCLE_SITE + 1,) int64 offsets into those
+    reference: np.ndarray    # (N_MUSCLE_SITE,) deformation origin of each muscle site
+    head: np.ndarray         # (N_HEAD_FORCE,)
+    head_time: np.ndarray    # fx then fz tables [s]
+    head_value: np.ndarray   # [N]
+    head_start: np.ndarray   # (3,) int64 offsets
+
+
+_JOINT_KINDS = (
+    (L.J_STOP_LINEAR, "stop_linear", "torsional_stiffness_1"),
+    (L.J_STOP_QUADRATIC, "stop_quadratic", "torsional_stiffness_2"),
+    (L.J_STOP_CUBIC, "stop_cubic", "torsional_stiffness_3"),
+    (L.J_ELASTIC, "elastic", "torsional_stiffness_1"),
+    (L.J_FRICTION, "friction_torque", "torque"),
+    (L.J_THRESHOLD, "friction_threshold", "angular_velocity"),
+    (L.J_UPPER_STOP, "upper_stop", "angle"),
+    (L.J_LOWER_STOP, "lower_stop", "angle"),
+    (L.J_R_RATIO, "r_ratio", "ratio"),
+    (L.J_VISCOUS, "viscous", "torsional_damping"),
+)
+_TORQUE_SITES = set(range(8)) | {L.MS_SHOULDER_LINK}
+
+
+def _joint_row(resistance, natural, system) -> np.ndarray:
+    row = np.zeros(L.N_JOINT)
+    for index, name, kind in _JOINT_KINDS:
+        row[index] = getattr(resistance, name) * units.to_si(kind, system)
+    row[L.J_NATURAL] = natural * units.to_si("angle", system)
+    return row
+
+
+def _tables(tables, value_factors):
+    times, values, start = [], [], [0]
+    for table, factor in zip(tables, value_factors):
+        times.extend(t * 1e-3 for t in table.times)
+        values.extend(v * factor for v in table.values)
+        start.append(len(times))
+    return (np.asarray(times, dtype=np.float64), np.asarray(values, dtype=np.float64),
+            np.asarray(start, dtype=np.int64))
+
+
+def force_model(deck: Deck, q0: np.ndarray) -> ForceModel:
+    """The occupant's internal and applied force elements in SI."""
+    from mvma2d.core import linkage as cl
+    from mvma2d.deck.model import MUSCLE_SITES, Muscle
+
+    system = deck.controls.units
+    si = units.to_si
+    joints = np.zeros((L.N_JOINT_ROWS, L.N_JOINT))
+    for j, joint in enumerate(deck.joints):
+        joints[j] = _joint_row(joint.resistance, joint.natural_angle, system)
+        if j < 2:
+            ext = joint.extension if joint.extension is not None else joint.resistance
+            joints[L.JR_EXTENSION + j] = _joint_row(ext, joint.natural_angle, system)
+            # one pair of stops per neck joint: the flexion set's lower, the extension set's upper
+            # (a blank stop on the other set would otherwise act on the wrong side)
+            joints[j, L.J_UPPER_STOP] = joints[L.JR_EXTENSION + j, L.J_UPPER_STOP]
+            joints[L.JR_EXTENSION + j, L.J_LOWER_STOP] = joints[j, L.J_LOWER_STOP]
+    neck = np.zeros((2, L.N_NECK_AXIAL))
+    for row, spring in enumerate((deck.neck_elongation, deck.neck_compression)):
+        neck[row] = [spring.linear * si("stiffness_1", system), spring.quadratic * si("stiffness_2", system),
+                     spring.cubic * si("stiffness_3", system), spring.damping * si("damping", system)]
+    sh = deck.shoulder
+    shoulder = np.array([sh.linear * si("stiffness_1", system), sh.quadratic * si("stiffness_2", system),
+                         sh.cubic * si("stiffness_3", system), sh.damping * si("damping", system),
+                         sh.sinus_radius * si("length", system), sh.restitution, *sh.periodic])
+    muscles = np.zeros((L.N_MUSCLE_SITE, L.N_MUSCLE))
+    tables, factors = [], []
+    for k, site in enumerate(MUSCLE_SITES):
+        muscle = deck.muscles.get(site, Muscle())
+        torque_site = k in _TORQUE_SITES
+        stiff, per, damp, act = (("torsional_stiffness_1", "per_angle", "seconds_per_angle", "torque") if torque_site
+                                 else ("stiffness_1", "per_length", "seconds_per_length", "force"))
+        muscles[k] = [muscle.a1 * si(stiff, system), muscle.a2 * si(per, system), muscle.a3 * si(damp, system)]
+        tables.append(muscle.activity)
+        factors.append(si(act, system))
+    m_time, m_value, m_start = _tables(tables, factors)
+    psi = np.empty(L.NJ)
+    psid = np.empty(L.NJ)
+    cl.relative_angles(q0, np.zeros(L.NQ), psi, psid)
+    reference = np.zeros(L.N_MUSCLE_SITE)
+    reference[:L.NJ] = psi
+    r0 = math.hypot(q0[L.XS], q0[L.ZS])
+    reference[L.MS_SHOULDER_EXCURSION] = r0
+    reference[L.MS_SHOULDER_LINK] = math.atan2(q0[L.ZS], q0[L.XS]) if r0 > 0 else 0.0
+    reference[L.MS_NECK_AXIAL] = q0[L.LN]
+    head = np.zeros(L.N_HEAD_FORCE)
+    hf = deck.head_force
+    if hf is not None:
+        head[:] = [1.0, float(hf.frame), hf.point_x * si("length", system), hf.point_z * si("length", system)]
+        h_time, h_value, h_start = _tables((hf.fx, hf.fz), (si("force", system),) * 2)
+    else:
+        h_time, h_value, h_start = np.zeros(0), np.zeros(0), np.zeros(3, dtype=np.int64)
+    return ForceModel(joints, neck, shoulder, muscles, m_time, m_value, m_start, reference, head,
+                      h_time, h_value, h_start)
+
+
+#: largest damping rate times step allowed to a joint's friction ramp alone; RK4 is
+#: stable to 2.79 on the negative real axis, and two ramps on one light body
+#: (the middle torso) double the rate of their shared mode
+FRICTION_RAMP_LIMIT = 0.5
+
+
+def stable_friction_thresholds(linkage: np.ndarray, joints: np.ndarray, q0: np.ndarray, step: float):
+    """Friction ramps the fixed Runge-Kutta step can integrate (slide 2-14).
+
+    A ramp of width V acts below V as a damper F/V; on a joint whose relative
+    angle has effective inertia I (from the mass matrix at the start) the
+    explicit step is stable only if (F/V) dt / I stays small. Returns the
+    thresholds to use [rad/s], each the deck's or the stability limit
+    ``F dt / (FRICTION_RAMP_LIMIT I)``, whichever is larger, for the eight
+    joint rows and the two neck extension rows.
+    """
+    from mvma2d.core import linkage as cl
+
+    M = np.empty((L.NQ, L.NQ))
+    h = np.empty(L.NQ)
+    cl.mass_matrix(linkage, q0, np.zeros(L.NQ), M, h)
+    Minv = np.linalg.inv(M)
+    used = joints[:, L.J_THRESHOLD].copy()
+    for row in range(L.N_JOINT_ROWS):
+        j = row if row < L.NJ else row - L.JR_EXTENSION
+        a = np.zeros(L.NQ)
+        a[cl.JOINT_A[j]] += 1.0
+        a[cl.JOINT_B[j]] -= 1.0
+        inertia = 1.0 / (a @ Minv @ a)
+        limit = joints[row, L.J_FRICTION] * step / (FRICTION_RAMP_LIMIT * inertia)
+        used[row] = max(used[row], limit)
+    return used
+
+
 _LINKAGE_FIELDS = {
     L.P_NECK_MASS: ("neck_mass", "mass"),
     L.P_NECK_UPPER_FRACTION: ("neck_mass_upper_fraction", "mass_fraction"),
@@ -141,6 +283,7 @@ def linkage_parameters(deck: Deck) -> np.ndarray:
     for index, (name, kind) in _LINKAGE_FIELDS.items():
         p[index] = getattr(b, name) * units.to_si(kind, system)
     p[L.P_GRAVITY] = gravity_si(deck)
+    p[L.P_MATRIX_BOUND] = deck.controls.matrix_error_bound
     return p
 
 
@@ -181,4 +324,8 @@ def pack(deck: Deck) -> Model:
     """Deck -> Model (SI arrays). The deck must have passed validation."""
     vehicle = vehicle_arrays(deck)
     q0, qd0 = initial_state(deck, vehicle)
-    return Model(gravity_si(deck), time_control(deck), vehicle, linkage_parameters(deck), q0, qd0)
+    linkage = linkage_parameters(deck)
+    tc = time_control(deck)
+    forces = force_model(deck, q0)
+    forces.joints[:, L.J_THRESHOLD] = stable_friction_thresholds(linkage, forces.joints, q0, tc.step)
+    return Model(gravity_si(deck), tc, vehicle, linkage, q0, qd0, forces)

@@ -7,20 +7,76 @@ from collections.abc import Callable
 
 import numpy as np
 
+from mvma2d.core import integrate as ci
+from mvma2d.core import layout as L
 from mvma2d.core import vehicle as cv
 from mvma2d.deck.model import Deck
 from mvma2d.deck.validate import validate
 from mvma2d.errors import DeckError, SimulationError
-from mvma2d.pack import pack
+from mvma2d.pack import Model, pack
 from mvma2d.results.result import Result
 
 __all__ = ["simulate"]
 
+#: integration steps per call of the core between progress and time-limit checks
+CHUNK = 500
 
-def step_times(model) -> np.ndarray:
+_COORDINATES = ("upper torso x (X2)", "upper torso z (Z2)", "head angle", "upper torso angle",
+                "middle torso angle", "lower torso angle", "upper leg angle", "lower leg angle",
+                "upper arm angle", "lower arm angle", "neck angle", "neck length", "shoulder xs", "shoulder zs")
+_CAUSES = {
+    L.ST_SINGULAR: ("the mass matrix is singular",
+                    "a body with no mass or inertia, a zero neck length, or a matrix error bound (card 102 "
+                    "field 8) too large for this linkage"),
+    L.ST_NONFINITE: ("the accelerations are not finite",
+                     "an element force that overflowed: check units and magnitudes of stiffnesses and tables"),
+    L.ST_RUNAWAY: ("the solution has run away",
+                   "a stiff element (joint stop, neck or shoulder spring) integrated with too large a step: "
+                   "try a smaller integration step (card 101 field 7)"),
+    L.ST_NECK: ("the neck has collapsed to zero length",
+                "neck compression too soft (card 242) for the loads, or too large a step"),
+}
+
+
+def step_times(model: Model) -> np.ndarray:
     """Times of every accepted integration step [s], the start time included."""
     tc = model.time
     return tc.start + np.arange(tc.n_steps + 1) * tc.step
+
+
+def vehicle_history(model: Model, times: np.ndarray) -> np.ndarray:
+    """Prescribed vehicle motion (n, 9) at ``times`` [s], SI (columns of ``core.vehicle``)."""
+    v = model.vehicle
+    out = np.empty((times.size, cv.N_COLUMNS))
+    args = (v.x_time, v.x_accel, v.z_time, v.z_accel, v.pitch_time, v.pitch_accel,
+            v.frame, v.a, v.c, model.time.start, v.x0, v.vx0, v.z0, v.vz0, v.theta0, v.omega0)
+    cv.vehicle_motion(times, *args, out)
+    return out
+
+
+def _warn_widened_friction(deck: Deck, model: Model) -> None:
+    """Say where the deck's friction ramps were too steep for its integration step."""
+    import math
+    import warnings
+
+    from mvma2d.deck.model import JOINT_NAMES
+    from mvma2d.errors import DeckWarning
+
+    used = model.forces.joints[:, L.J_THRESHOLD]
+    for row in range(L.N_JOINT_ROWS):
+        j = row if row < L.NJ else row - L.JR_EXTENSION
+        res = deck.joints[j].resistance if row < L.NJ else deck.joints[j].extension
+        if res is None or res.friction_torque == 0:
+            continue
+        given = math.radians(res.friction_threshold)
+        if used[row] > given * (1 + 1e-12):
+            card = 205 + j if row < L.NJ else 215 + j
+            warnings.warn(DeckWarning(
+                f"card {card} field 6: the friction ramp of joint {j + 1} ({JOINT_NAMES[j].replace('_', '-')}) "
+                f"is too steep for a {deck.controls.integration_step:g} ms step; its velocity threshold is "
+                f"widened from {res.friction_threshold:g} to {math.degrees(used[row]):.4g} deg/s so the "
+                "step stays stable (slide 2-14; a smaller integration step keeps more of the given ramp)"),
+                stacklevel=3)
 
 
 def simulate(deck: Deck, *, progress: Callable[[float], None] | None = None) -> Result:
@@ -42,40 +98,90 @@ def simulate(deck: Deck, *, progress: Callable[[float], None] | None = None) -> 
     DeckError
         If the deck has errors.
     SimulationError
-        If the run stops early; its ``result`` keeps what was computed.
+        If the run stops early (diverges or exceeds the execution time limit of
+        card 102 field 9); its ``result`` keeps what was computed up to then.
 
     Notes
     -----
-    This version computes the prescribed vehicle motion (Module 8); the
-    occupant linkage follows in later versions.
+    This version integrates the occupant linkage with its joints, neck,
+    shoulder, muscles, gravity and the head applied force; contacts with the
+    vehicle interior and restraints follow in later versions.
     """
     errors = [i for i in validate(deck) if i.severity == "error"]
     if errors:
         raise DeckError(errors)
     model = pack(deck)
+    tc = model.time
+    _warn_widened_friction(deck, model)
     times = step_times(model)
-    out = np.empty((times.size, cv.N_COLUMNS))
-    v = model.vehicle
-    args = (v.x_time, v.x_accel, v.z_time, v.z_accel, v.pitch_time, v.pitch_accel,
-            v.frame, v.a, v.c, model.time.start, v.x0, v.vx0, v.z0, v.vz0, v.theta0, v.omega0)
+    vehicle = vehicle_history(model, times)
+    f = model.forces
+    n_out = tc.n_steps // tc.output_every + 1
+    y = np.zeros(ci.NY)
+    y[:L.NQ] = model.q0
+    y[L.NQ:2 * L.NQ] = model.qd0
+    rec_y = np.full((n_out, ci.NY), np.nan)
+    rec_qdd = np.full((n_out, L.NQ), np.nan)
+    rec_el = np.full((n_out, L.N_ELEMENT), np.nan)
+    mu = np.full((tc.n_steps + 1, 6), np.nan)
+    jstate = np.zeros((L.NJ, L.N_JOINT_STATE))
+    sstate = np.zeros(L.N_SHOULDER_STATE)
+    mstate = np.zeros((L.N_MUSCLE_SITE, L.N_MUSCLE_STATE))
+    status = np.zeros(3, dtype=np.int64)
+
+    def call(first, last, y_, jstate_, sstate_, mstate_, rec_y_, rec_qdd_, rec_el_, mu_):
+        ci.run(first, last, tc.start, tc.step, tc.output_every, y_, model.linkage, f.joints, f.neck, f.shoulder,
+               f.muscles, f.muscle_time, f.muscle_value, f.muscle_start, f.reference, f.head, f.head_time,
+               f.head_value, f.head_start, jstate_, sstate_, mstate_, rec_y_, rec_qdd_, rec_el_, mu_, status)
+
     compile_start = _time.perf_counter()
-    cv.vehicle_motion(times[:1], *args, out[:1])  # compiles (or loads the cache) outside the timing
+    call(0, 1, y.copy(), jstate.copy(), sstate.copy(), mstate.copy(), rec_y.copy(), rec_qdd.copy(),
+         rec_el.copy(), mu.copy())  # compiles (or loads the cache) outside the timing
     compile_time = _time.perf_counter() - compile_start
+    status[:] = 0
+    limit = deck.controls.execution_time_limit
     start = _time.perf_counter()
-    cv.vehicle_motion(times, *args, out)
+    first = 0
+    message = ""
+    while first <= tc.n_steps:
+        last = min(first + CHUNK, tc.n_steps + 1)
+        call(first, last, y, jstate, sstate, mstate, rec_y, rec_qdd, rec_el, mu)
+        if status[0] != L.ST_OK:
+            break
+        first = last
+        if progress is not None:
+            progress(min(1.0, first / (tc.n_steps + 1)))
+        if limit and _time.perf_counter() - start > limit and first <= tc.n_steps:
+            message = f"the execution time limit of {limit:g} s (card 102 field 9) was reached"
+            break
     wall = _time.perf_counter() - start
-    result = Result(deck, {"step_time": times, "step_vehicle": out}, model.gravity, model.time.output_every,
-                    wall_time=wall,
+    reached = int(status[1]) if (status[0] != L.ST_OK or message) else tc.n_steps
+    rows = reached // tc.output_every + 1
+    histories = {
+        "step_time": times[:reached + 1], "step_vehicle": vehicle[:reached + 1], "mu": mu[:reached + 1],
+        "q": rec_y[:rows, :L.NQ], "qd": rec_y[:rows, L.NQ:2 * L.NQ], "energy": rec_y[:rows, 2 * L.NQ:],
+        "qdd": rec_qdd[:rows], "elements": rec_el[:rows],
+    }
+    result = Result(deck, histories, model.gravity, tc.output_every, wall_time=wall,
                     meta={"compile_time": compile_time})
-    bad = ~np.isfinite(out).all(axis=1)
-    if bad.any():
-        k = int(np.argmax(bad))
-        column = int(np.argmax(~np.isfinite(out[k])))
+    if status[0] != L.ST_OK or message:
+        t_ms = times[min(reached, tc.n_steps)] * 1e3
+        if message:
+            what, quantity, cause = message, None, "a long run or a too small integration step"
+        else:
+            what, cause = _CAUSES[int(status[0])]
+            detail = int(status[2])
+            quantity = _COORDINATES[detail % L.NQ] if detail >= 0 else None
+            if status[0] == L.ST_RUNAWAY and quantity:
+                quantity += " rate"
+        result.completed = False
+        result.message = f"{what} at {t_ms:.4g} ms"
+        raise SimulationError(what, time_ms=t_ms, quantity=quantity, cause=cause, result=result)
+    if not np.isfinite(vehicle).all():
+        k = int(np.argmax(~np.isfinite(vehicle).all(axis=1)))
         result.completed = False
         result.message = "vehicle motion is not finite"
         raise SimulationError("the prescribed vehicle motion is not finite", time_ms=times[k] * 1e3,
-                              quantity=f"vehicle column {column}",
+                              quantity="vehicle motion",
                               cause="acceleration table values too large or not numbers", result=result)
-    if progress is not None:
-        progress(1.0)
     return result

@@ -141,9 +141,12 @@ def loading_energy(k1, k2, k3, x):
 def unloading_curve(k1, k2, k3, r, xmax):
     """Quadratic unloading curve from the turnaround `xmax` (slide 2-13).
 
-    The curve is ``u(x) = a s + b s^2`` with ``s = x - x0`` for ``x0 <= x <=
-    xmax`` and zero for ``x < x0``; see the module docstring for the three
-    forms, their valid ranges and the monotonic fallback.
+    The curve is ``u(x) = a s + b s^2`` with ``s = w - (xmax - x)`` (that is
+    ``x - x0``, ``x0 = xmax - w``) for ``x0 <= x <= xmax`` and zero for
+    ``x < x0``; see the module docstring for the three forms, their valid
+    ranges and the monotonic fallback.  The width `w` is returned rather
+    than ``x0`` so that ``s`` stays accurate near the turnaround when `w` is
+    small (small R).
 
     Parameters
     ----------
@@ -157,15 +160,16 @@ def unloading_curve(k1, k2, k3, r, xmax):
 
     Returns
     -------
-    x0 : float
-        Penetration below which the unloading torque is zero [rad or m].
+    w : float
+        Width ``xmax - x0`` of the loaded part of the curve; the unloading
+        torque is zero below ``x0 = xmax - w`` [rad or m].
     a : float
         Linear coefficient in ``s`` [N-m/rad or N/m].
     b : float
         Quadratic coefficient in ``s`` [N-m/rad^2 or N/m^2].
     elastic : bool
         True when the stop unloads along its loading curve (``R >= 1``, no
-        history, or a non-positive turnaround magnitude); then `x0`, `a`,
+        history, or a non-positive turnaround magnitude); then `w`, `a`,
         `b` are zero and meaningless.
     """
     tmax = loading_magnitude(k1, k2, k3, xmax)
@@ -177,14 +181,16 @@ def unloading_curve(k1, k2, k3, r, xmax):
     tx = tmax * xmax
     if 3.0 * area <= tx:
         width = 3.0 * area / tmax   # xmax - x0: the area of T (s/w)^2 over w is T w / 3
-        if width <= 0.0:
-            return xmax, 0.0, 0.0, False   # R = 0: vertical drop at xmax
-        return xmax - width, 0.0, tmax / (width * width), False
+        b = tmax / (width * width) if width > 0.0 else math.inf
+        if b == math.inf:
+            # R = 0 (or so small that b overflows): vertical drop at xmax
+            return 0.0, 0.0, 0.0, False
+        return width, 0.0, b, False
     # monotonic on [0, xmax] only while the slope at xmax, (4 T X - 6 A) / X^2, is >= 0
     area = min(area, 2.0 * tx / 3.0)
     a = (6.0 * area - 2.0 * tx) / (xmax * xmax)
     b = (3.0 * tx - 6.0 * area) / (xmax * xmax * xmax)
-    return 0.0, a, b, False
+    return xmax, a, b, False
 
 
 @jit
@@ -213,12 +219,12 @@ def hysteresis_magnitude(k1, k2, k3, r, x, xmax):
         return 0.0
     if x >= xmax:
         return loading_magnitude(k1, k2, k3, x)
-    x0, a, b, elastic = unloading_curve(k1, k2, k3, r, xmax)
+    w, a, b, elastic = unloading_curve(k1, k2, k3, r, xmax)
     if elastic:
         return loading_magnitude(k1, k2, k3, x)
-    if x <= x0:
+    s = w - (xmax - x)   # xmax - x is exact near the turnaround
+    if s <= 0.0:
         return 0.0
-    s = x - x0
     return s * (a + b * s)
 
 
@@ -244,10 +250,9 @@ def stop_absorbed_energy(k1, k2, k3, r, xmax):
     if xmax <= 0.0:
         return 0.0
     energy = loading_energy(k1, k2, k3, xmax)
-    x0, a, b, elastic = unloading_curve(k1, k2, k3, r, xmax)
+    w, a, b, elastic = unloading_curve(k1, k2, k3, r, xmax)
     if elastic:
         return 0.0
-    w = xmax - x0
     return energy - w * w * (a / 2.0 + b * w / 3.0)
 
 

@@ -38,7 +38,8 @@ P_SHOULDER_TO_UPPER_ARM_CM = 31
 P_UPPER_ARM_LENGTH = 32
 P_ELBOW_TO_LOWER_ARM_CM = 33
 P_GRAVITY = 34                   # m/s^2, acting along +z
-N_LINKAGE = 35
+P_MATRIX_BOUND = 35              # relative singularity bound of the mass matrix (card 102 field 8)
+N_LINKAGE = 36
 
 # body joints: relative angle psi (Module 2: positive when the link nearer the
 # head is counterclockwise from its in-line orientation)
@@ -98,3 +99,41 @@ N_MUSCLE_STATE = 1
 # components of one joint torque (output categories 23-26)
 JT_ELASTIC, JT_STOP, JT_FRICTION, JT_VISCOUS = 0, 1, 2, 3
 N_JOINT_TORQUE = 4
+
+# ---------------------------------------------------------------------------
+# mvma2d.core.integrate: the packed force model, the integrated energy
+# accumulators and the recorded element outputs.
+# ---------------------------------------------------------------------------
+
+# rows of the joint parameter array: the eight joints (flexion sets at the
+# neck joints), then the extension sets of joints 1 and 2
+JR_EXTENSION = 8
+N_JOINT_ROWS = 10
+
+# head applied force (cards 605, 606)
+HF_ON, HF_FRAME, HF_POINT_X, HF_POINT_Z = 0, 1, 2, 3   # switch, 0 inertial / 1 head axes, m, m
+N_HEAD_FORCE = 4
+
+# energies integrated with the motion (absorbed, J): friction and viscous at the
+# eight joints, the eleven muscle dampers, the neck and shoulder dampers
+E_FRICTION = 0
+E_VISCOUS = 8
+E_MUSCLE = 16
+E_NECK_DAMPER = 27
+E_SHOULDER_DAMPER = 28
+N_ENERGY = 29
+
+# element outputs recorded at each output time
+EL_JOINT = 0            # 8 joints x (elastic, stop, friction, viscous, muscle) [N-m]
+N_JOINT_COMPONENTS = 5
+JC_MUSCLE = 4
+EL_NECK_SPRING = 40     # neck axial spring, damper, muscle [N]
+EL_NECK_DAMPER = 41
+EL_NECK_MUSCLE = 42
+EL_SHOULDER = 43        # shoulder spring x, z, damper x, z [N] (upper torso axes), excursion muscle [N], link muscle [N-m]
+EL_MUSCLE_TENSION = 49  # the eleven muscle tensions [N-m or N]
+EL_STOP_ENERGY = 60     # energy the eight joint stops would absorb on unloading now [J]
+N_ELEMENT = 68
+
+# integration status
+ST_OK, ST_SINGULAR, ST_NONFINITE, ST_RUNAWAY, ST_NECK = 0, 1, 2, 3, 4

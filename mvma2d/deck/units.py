@@ -65,6 +65,7 @@ KINDS: dict[str, tuple[str, str, float, float]] = {
     "wall_time": ("s", "s", 1.0, 1.0),
     "per_angle": ("1/deg", "1/deg", 1.0 / _DEG, 1.0 / _DEG),
     "seconds_per_angle": ("s/deg", "s/deg", 1.0 / _DEG, 1.0 / _DEG),
+    "seconds_per_length": ("s/in", "s/cm", 1.0 / _IN, 100.0),
     "muscle_stiffness": ("in-lb/deg or lb/in", "N-cm/deg or N/cm", 1.0, 1.0),
     "muscle_gain": ("1/deg or 1/in", "1/deg or 1/cm", 1.0, 1.0),
     "muscle_damping": ("s/deg or s/in", "s/deg or s/cm", 1.0, 1.0),

@@ -219,7 +219,9 @@ for _j, _n in ((0, 215), (1, 216)):
         F(_k + 1, f"joints[{_j}].extension.{a}", NUMBER, "inferred", kind, note)
         for _k, (a, kind, note) in enumerate(_JOINT_FIELDS)
     ], note="Slide 2-15: the neck joints have separate flexion and extension coefficients. "
-            "The extension set applies above the natural angle; its upper stop is used.")
+            "The extension set applies at and above the natural angle, the flexion set (205, 206) below "
+            "it. The joint's stops are the flexion set's lower stop and the extension set's upper stop; "
+            "the other two stop fields are not used.")
 _card(213, "neck in elongation", "neck and shoulder", [
     F(1, "linear", NUMBER, "confirmed", "stiffness_1"),
     F(2, "quadratic", NUMBER, "confirmed", "stiffness_2"),

@@ -175,6 +175,23 @@ def stop_loop(par, xmax, n, upper=True):
     return work, np.max(np.abs(torque)), state
 
 
+def loop_tolerance(r, energy, tmax, xmax, h):
+    """Error bound of the trapezoid-rule work of a loading-unloading loop [J].
+
+    R = 0 drops vertically at the turnaround, which the trapezoid rule smears
+    over one step: an error of Tmax h / 2 (1-2 parts in 1e4 of E here).
+    Otherwise the error is the rule's h^2/12 times the integrated |curvature|:
+    about Tmax h^2 / (6 w) on an unloading quadratic of width
+    w = min(3 R E / Tmax, X), and below Tmax h^2 / X on the loading curves
+    used here (polynomials with non-negative coefficients or the bounded
+    fallback shape); twice their sum is at most ~1e-7 of E in these tests.
+    """
+    if r == 0.0:
+        return tmax * h
+    w = min(3.0 * r * energy / tmax, xmax)
+    return 2.0 * tmax * h * h * (1.0 / (6.0 * w) + 1.0 / xmax)
+
+
 SHAPES = {
     "hip": (84.44 * INLB / DEG, -4.81 * INLB / DEG**2, 0.1053 * INLB / DEG**3, 30 * DEG),
     "cubic": (0.0, 0.0, 2.0e4, 0.4),
@@ -196,11 +213,8 @@ def test_stop_loop_dissipates_one_minus_r(shape, r):
     for upper in (True, False):
         work, peak, state = stop_loop(par, xmax, n, upper)
         assert peak == pytest.approx(tmax, rel=ROUND_OFF)
-        # The trapezoid rule is O(h^2) on the smooth pieces; the one O(h)
-        # error is R = 0's vertical drop at the turnaround, at most Tmax h / 2.
-        # Tmax h is ~2-4 parts in 1e4 of E here and still far below the
-        # smallest difference between the R values tested.
-        assert -work == pytest.approx((1.0 - r) * energy, abs=tmax * h)
+        tol = loop_tolerance(r, energy, tmax, xmax, h)
+        assert -work == pytest.approx((1.0 - r) * energy, abs=tol)
         assert stop_absorbed_energy(k1, k2, k3, r, xmax) == pytest.approx(
             (1.0 - r) * energy, rel=ROUND_OFF, abs=ROUND_OFF * energy)
         assert joint_stop_absorbed_energy(par, state) == pytest.approx(
@@ -211,8 +225,8 @@ def test_stop_loop_monotonic_fallback():
     # f = x - x^2 + x^3/3 (f' = (1 - x)^2 >= 0) on [0, 1]: T = 1/3, E = 1/4 > 2 T X / 3.
     k1, k2, k3, xmax, r = 1.0, -1.0, 1.0 / 3.0, 1.0, 0.95
     par = joint_row(k1, k2, k3, upper=0.0, lower=-1.0, r=r)
-    x0, a, b, elastic = unloading_curve(k1, k2, k3, r, xmax)
-    assert not elastic and x0 == 0.0
+    w, a, b, elastic = unloading_curve(k1, k2, k3, r, xmax)
+    assert not elastic and w == xmax   # through the origin
     # nearest monotonic quadratic T (2 s - s^2): zero slope at X
     assert a == pytest.approx(2.0 / 3.0, rel=ROUND_OFF)
     assert b == pytest.approx(-1.0 / 3.0, rel=ROUND_OFF)
@@ -220,7 +234,7 @@ def test_stop_loop_monotonic_fallback():
     assert stop_absorbed_energy(k1, k2, k3, r, xmax) == pytest.approx(expected, rel=ROUND_OFF)
     n = 20000
     work, _, _ = stop_loop(par, xmax, n)
-    assert -work == pytest.approx(expected, abs=(1.0 / 3.0) * xmax / n)
+    assert -work == pytest.approx(expected, abs=loop_tolerance(r, 0.25, 1.0 / 3.0, xmax, xmax / n))
 
 
 def test_partial_unload_then_reload():
@@ -270,7 +284,7 @@ def test_upper_and_lower_stops_keep_separate_histories():
     assert state[JS_UPPER_MAX] == pytest.approx(0.2, rel=ROUND_OFF)
     assert state[JS_LOWER_MAX] == pytest.approx(0.1, rel=ROUND_OFF)
     # each side unloads on its own curve: linear loading, R = .2, 3 R E = 0.6 T X / 2 < T X
-    for side, xmax, stop, sign in ((0, 0.2, 0.3, -1.0), (1, 0.1, -0.5, 1.0)):
+    for xmax, stop, sign in ((0.2, 0.3, -1.0), (0.1, -0.5, 1.0)):
         t = k1 * xmax
         x0 = xmax - 3.0 * 0.2 * (k1 * xmax**2 / 2.0) / t
         x = 0.5 * (x0 + xmax)
@@ -297,9 +311,10 @@ def test_unloading_curve_properties(k1, k2, k3, xmax, r):
     assert u[-1] == pytest.approx(tmax, rel=1e-9)
     assert np.all(u >= 0.0)
     assert np.all(np.diff(u) >= -1e-9 * tmax)
-    x0, a, b, _ = unloading_curve(k1, k2, k3, r, xmax)
-    s = xmax - x0
-    assert s * (a + b * s) == pytest.approx(tmax, rel=1e-9, abs=1e-12 * tmax)
+    s, a, b, _ = unloading_curve(k1, k2, k3, r, xmax)
+    x0 = xmax - s
+    if s > 0.0:  # R = 0 drops vertically at X (s = 0): nothing to check there
+        assert s * (a + b * s) == pytest.approx(tmax, rel=1e-12)
     # restored area R E, capped at the monotonic limit 2 T X / 3; quad is an independent check
     target = min(r * energy, 2.0 * tmax * xmax / 3.0)
     area = quad(lambda v: hysteresis_magnitude(k1, k2, k3, r, v, xmax), 0.0, xmax,
@@ -537,8 +552,10 @@ def test_shoulder_restitution_loop():
         work = np.sum(0.5 * (f_r[1:] + f_r[:-1]) * np.diff(r))
         energy = phi * (3e6 * xmax**3 / 3 + 4e8 * xmax**4 / 4)   # the linear spring is conservative
         tmax = phi * (3e6 * xmax**2 + 4e8 * xmax**3)
-        # as for the joint stops: O(h^2) plus at most Tmax h / 2 for the R = 0 drop
-        assert -work == pytest.approx((1 - rest) * energy, abs=tmax * xmax / n)
+        # the linear spring contributes nothing net over the loop, and its
+        # trapezoid error cancels between the two legs
+        assert -work == pytest.approx((1 - rest) * energy,
+                                      abs=loop_tolerance(rest, energy, tmax, xmax, xmax / n))
 
 
 def test_shoulder_periodic_factor():

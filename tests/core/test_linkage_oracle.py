@@ -344,7 +344,9 @@ def test_packed_linkage_matches_oracle_conversion(deck):
     arr = packed_linkage(deck)
     want = lo.params_to_array(lo.params_from_deck(deck), layout)
     assert arr.shape == (layout.N_LINKAGE,)
-    np.testing.assert_allclose(arr, want, rtol=1e-12, atol=0.0)
+    physical = np.arange(layout.N_LINKAGE) != layout.P_MATRIX_BOUND  # a solver control, not physics
+    np.testing.assert_allclose(arr[physical], want[physical], rtol=1e-12, atol=0.0)
+    assert arr[layout.P_MATRIX_BOUND] == deck.controls.matrix_error_bound
 
 
 @pytest.mark.parametrize("which", PARAMETER_SETS)

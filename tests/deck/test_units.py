@@ -9,6 +9,7 @@ import pytest
 import mvma2d
 from mvma2d.deck import units
 from mvma2d.pack import gravity_si, pack
+from mvma2d.simulate import step_times, vehicle_history
 from tests.conftest import DECKS
 
 
@@ -49,6 +50,8 @@ def test_metric_deck_gives_the_same_si_motion():
     a, b = pack(english).vehicle, pack(metric).vehicle
     np.testing.assert_allclose(a.x_accel, b.x_accel, rtol=1e-14)
     assert a.vx0 == pytest.approx(b.vx0, rel=1e-15)
-    ra, rb = mvma2d.simulate(english), mvma2d.simulate(metric)
-    np.testing.assert_allclose(ra.step_vehicle, rb.step_vehicle, rtol=1e-12, atol=1e-15)
-    assert rb.table(1)["horizontal velocity [km/h]"].iloc[0] == pytest.approx(48.28032, rel=1e-6)
+    ma, mb = pack(english), pack(metric)
+    times = step_times(ma)
+    va, vb = vehicle_history(ma, times), vehicle_history(mb, times)
+    np.testing.assert_allclose(va, vb, rtol=1e-12, atol=1e-15)
+    assert vb[0, 1] / (1 / 3.6) == pytest.approx(48.28032, rel=1e-6)   # 44 ft/s in km/h

@@ -1,0 +1,291 @@
+"""The Runge-Kutta loop: forces on the linkage, accelerations, fixed steps, recording.
+
+State ``y = (q, qd, E)``: the 14 coordinates, their rates and the energies
+absorbed by friction, viscous and muscle dampers (integrated with the motion,
+so that energy balances close to integration accuracy). Path-dependent state
+(joint-stop and shoulder maxima, muscle dampers) is frozen during a step and
+updated once per accepted step from its end state, as the original did.
+"""
+
+import math
+
+import numpy as np
+
+from mvma2d.core import joints as jt
+from mvma2d.core import linkage as cl
+from mvma2d.core._jit import jit
+from mvma2d.core.layout import (
+    E_FRICTION,
+    E_MUSCLE,
+    E_NECK_DAMPER,
+    E_SHOULDER_DAMPER,
+    E_VISCOUS,
+    EL_JOINT,
+    EL_MUSCLE_TENSION,
+    EL_NECK_DAMPER,
+    EL_NECK_MUSCLE,
+    EL_NECK_SPRING,
+    EL_SHOULDER,
+    EL_STOP_ENERGY,
+    HEAD,
+    HF_FRAME,
+    HF_ON,
+    HF_POINT_X,
+    HF_POINT_Z,
+    JC_MUSCLE,
+    JR_EXTENSION,
+    LN,
+    MS_NECK_AXIAL,
+    MS_SHOULDER_EXCURSION,
+    MS_SHOULDER_LINK,
+    N_ELEMENT,
+    N_ENERGY,
+    N_JOINT_COMPONENTS,
+    N_JOINT_TORQUE,
+    NJ,
+    NQ,
+    P_MATRIX_BOUND,
+    ST_NECK,
+    ST_NONFINITE,
+    ST_OK,
+    ST_RUNAWAY,
+    ST_SINGULAR,
+    TH1,
+    XS,
+    ZS,
+)
+
+NY = 2 * NQ + N_ENERGY
+#: rates beyond these mean the solution has run away [rad/s, m/s]
+RUNAWAY_ANGULAR = 1.0e4
+RUNAWAY_LINEAR = 1.0e3
+_TINY = 1.0e-9  # m: shoulder excursion below which its direction is undefined
+
+
+@jit
+def _table(times, values, start, stop, t):
+    """Piecewise-linear lookup in times[start:stop]; zero for an empty table."""
+    if stop <= start:
+        return 0.0
+    return jt.muscle_activity(times[start:stop], values[start:stop], t)
+
+
+@jit
+def derivatives(t, y, dy, lp, jrows, neck, shoulder, muscles, m_time, m_value, m_start,
+                reference, head, hf_time, hf_value, hf_start,
+                jstate, sstate, mstate, pos, jac, gam, M, Lf, h, Q, psi, psid, comp, elements, record):
+    """dy/dt at (t, y); returns (status, detail).
+
+    ``record`` fills ``elements`` with the element outputs (EL_* layout).
+    ``reference`` holds each muscle site's deformation origin (its value at
+    the start time) in MUSCLE_SITES order.
+    """
+    q = y[:NQ]
+    qd = y[NQ:2 * NQ]
+    cl.kinematics(lp, q, qd, pos, jac, gam)
+    cl.assemble(lp, jac, gam, qd, M, h)
+    Q[:] = 0.0
+    cl.add_gravity(lp, jac, Q)
+    cl.relative_angles(q, qd, psi, psid)
+    ne = 2 * NQ
+    for j in range(NJ):
+        if j < 2:
+            total = jt.neck_joint_torques(jrows[j], jrows[JR_EXTENSION + j], psi[j], psid[j], jstate[j], comp[j])
+        else:
+            total = jt.joint_torques(jrows[j], psi[j], psid[j], jstate[j], comp[j])
+        act = _table(m_time, m_value, m_start[j], m_start[j + 1], t)
+        tm = jt.muscle_tension(muscles[j], act, psi[j] - reference[j], mstate[j])
+        cl.add_joint_torque(j, total + tm, Q)
+        dy[ne + E_FRICTION + j] = jt.absorbed_power(comp[j, 2], psid[j])
+        dy[ne + E_VISCOUS + j] = jt.absorbed_power(comp[j, 3], psid[j])
+        dy[ne + E_MUSCLE + j] = jt.muscle_power(muscles[j], act, psi[j] - reference[j], mstate[j])
+        if record:
+            for c in range(N_JOINT_TORQUE):
+                elements[EL_JOINT + N_JOINT_COMPONENTS * j + c] = comp[j, c]
+            elements[EL_JOINT + N_JOINT_COMPONENTS * j + JC_MUSCLE] = tm
+            elements[EL_MUSCLE_TENSION + j] = tm
+    # extensible neck: spring and damper along the neck link, and its muscle
+    d = q[LN] - reference[MS_NECK_AXIAL]
+    spring, damper = jt.neck_axial_force(neck[0], neck[1], d, qd[LN])
+    act = _table(m_time, m_value, m_start[MS_NECK_AXIAL], m_start[MS_NECK_AXIAL + 1], t)
+    tm = jt.muscle_tension(muscles[MS_NECK_AXIAL], act, d, mstate[MS_NECK_AXIAL])
+    Q[LN] += spring + damper + tm
+    dy[ne + E_NECK_DAMPER] = jt.absorbed_power(damper, qd[LN])
+    dy[ne + E_MUSCLE + MS_NECK_AXIAL] = jt.muscle_power(muscles[MS_NECK_AXIAL], act, d, mstate[MS_NECK_AXIAL])
+    # shoulder excursion: springs, damper, the excursion muscle along s, the link muscle about theta_s
+    xs, zs = q[XS], q[ZS]
+    fxs, fzs, fxv, fzv = jt.shoulder_force(shoulder, xs, zs, qd[XS], qd[ZS], sstate)
+    Q[XS] += fxs + fxv
+    Q[ZS] += fzs + fzv
+    dy[ne + E_SHOULDER_DAMPER] = -(fxv * qd[XS] + fzv * qd[ZS])
+    r = math.sqrt(xs * xs + zs * zs)
+    te = 0.0
+    tl = 0.0
+    pe = 0.0
+    pl = 0.0
+    if r > _TINY:
+        act = _table(m_time, m_value, m_start[MS_SHOULDER_EXCURSION], m_start[MS_SHOULDER_EXCURSION + 1], t)
+        ye = r - reference[MS_SHOULDER_EXCURSION]
+        te = jt.muscle_tension(muscles[MS_SHOULDER_EXCURSION], act, ye, mstate[MS_SHOULDER_EXCURSION])
+        pe = jt.muscle_power(muscles[MS_SHOULDER_EXCURSION], act, ye, mstate[MS_SHOULDER_EXCURSION])
+        Q[XS] += te * xs / r
+        Q[ZS] += te * zs / r
+        act = _table(m_time, m_value, m_start[MS_SHOULDER_LINK], m_start[MS_SHOULDER_LINK + 1], t)
+        yl = math.atan2(zs, xs) - reference[MS_SHOULDER_LINK]
+        tl = jt.muscle_tension(muscles[MS_SHOULDER_LINK], act, yl, mstate[MS_SHOULDER_LINK])
+        pl = jt.muscle_power(muscles[MS_SHOULDER_LINK], act, yl, mstate[MS_SHOULDER_LINK])
+        Q[XS] += -tl * zs / (r * r)
+        Q[ZS] += tl * xs / (r * r)
+    dy[ne + E_MUSCLE + MS_SHOULDER_EXCURSION] = pe
+    dy[ne + E_MUSCLE + MS_SHOULDER_LINK] = pl
+    # force applied to the head (cards 605, 606)
+    if head[HF_ON] != 0.0:
+        fx = _table(hf_time, hf_value, hf_start[0], hf_start[1], t)
+        fz = _table(hf_time, hf_value, hf_start[1], hf_start[2], t)
+        rp = np.empty(2)
+        Jp = np.empty((2, NQ))
+        gp = np.empty(2)
+        cl.point(cl.CM_HEAD, HEAD, head[HF_POINT_X], head[HF_POINT_Z], q, qd, pos, jac, gam, rp, Jp, gp)
+        if head[HF_FRAME] != 0.0:  # head axes i1 = -e(th1), k1 = -n(th1)
+            c = math.cos(q[TH1])
+            s = math.sin(q[TH1])
+            fx, fz = -(fx * c + fz * s), -(-fx * s + fz * c)
+        cl.add_point_force(Jp, fx, fz, Q)
+    if record:
+        elements[EL_NECK_SPRING] = spring
+        elements[EL_NECK_DAMPER] = damper
+        elements[EL_NECK_MUSCLE] = tm
+        elements[EL_SHOULDER] = fxs
+        elements[EL_SHOULDER + 1] = fzs
+        elements[EL_SHOULDER + 2] = fxv
+        elements[EL_SHOULDER + 3] = fzv
+        elements[EL_SHOULDER + 4] = te
+        elements[EL_SHOULDER + 5] = tl
+        elements[EL_MUSCLE_TENSION + MS_NECK_AXIAL] = elements[EL_NECK_MUSCLE]
+        elements[EL_MUSCLE_TENSION + MS_SHOULDER_EXCURSION] = te
+        elements[EL_MUSCLE_TENSION + MS_SHOULDER_LINK] = tl
+        for j in range(NJ):
+            elements[EL_STOP_ENERGY + j] = jt.joint_stop_absorbed_energy(jrows[j], jstate[j])
+    for k in range(NQ):
+        h[k] = Q[k] - h[k]
+    pivot = cl.solve(M, h, lp[P_MATRIX_BOUND], dy[NQ:2 * NQ], Lf)
+    if pivot >= 0:
+        return ST_SINGULAR, pivot
+    for k in range(NQ):
+        dy[k] = qd[k]
+        if not math.isfinite(dy[NQ + k]):
+            return ST_NONFINITE, k
+    return ST_OK, -1
+
+
+@jit
+def update_path_state(t, dt, y, jrows, shoulder, muscles, m_time, m_value, m_start, reference,
+                      jstate, sstate, mstate, psi, psid):
+    """Once per accepted step: stop and shoulder maxima, muscle dampers."""
+    q = y[:NQ]
+    qd = y[NQ:2 * NQ]
+    cl.relative_angles(q, qd, psi, psid)
+    for j in range(NJ):
+        if j < 2:
+            jt.neck_joint_update(jrows[j], jrows[JR_EXTENSION + j], psi[j], jstate[j])
+        else:
+            jt.joint_update(jrows[j], psi[j], jstate[j])
+        act = _table(m_time, m_value, m_start[j], m_start[j + 1], t)
+        jt.muscle_update(muscles[j], act, psi[j] - reference[j], dt, mstate[j])
+    jt.shoulder_update(shoulder, q[XS], q[ZS], sstate)
+    act = _table(m_time, m_value, m_start[MS_NECK_AXIAL], m_start[MS_NECK_AXIAL + 1], t)
+    jt.muscle_update(muscles[MS_NECK_AXIAL], act, q[LN] - reference[MS_NECK_AXIAL], dt, mstate[MS_NECK_AXIAL])
+    r = math.sqrt(q[XS] ** 2 + q[ZS] ** 2)
+    if r > _TINY:
+        act = _table(m_time, m_value, m_start[MS_SHOULDER_EXCURSION], m_start[MS_SHOULDER_EXCURSION + 1], t)
+        jt.muscle_update(muscles[MS_SHOULDER_EXCURSION], act, r - reference[MS_SHOULDER_EXCURSION], dt,
+                         mstate[MS_SHOULDER_EXCURSION])
+        act = _table(m_time, m_value, m_start[MS_SHOULDER_LINK], m_start[MS_SHOULDER_LINK + 1], t)
+        jt.muscle_update(muscles[MS_SHOULDER_LINK], act, math.atan2(q[ZS], q[XS]) - reference[MS_SHOULDER_LINK],
+                         dt, mstate[MS_SHOULDER_LINK])
+
+
+@jit
+def run(first, last, t0, dt, output_every, y, lp, jrows, neck, shoulder, muscles, m_time, m_value, m_start,
+        reference, head, hf_time, hf_value, hf_start, jstate, sstate, mstate,
+        rec_y, rec_qdd, rec_el, mu, status):
+    """Integrate steps ``first`` to ``last - 1`` (evaluating and recording at each step's start).
+
+    ``y`` (NY,) is advanced in place. Rows ``s // output_every`` of ``rec_y``
+    (y), ``rec_qdd`` and ``rec_el`` are filled at output steps; ``mu[s]``
+    gets the inertial accelerations of the head and upper torso centres of
+    mass and the hip joint at every step. ``status`` (3,) receives (code,
+    step reached, detail); on failure ``y`` holds the last good state.
+    """
+    pos = np.empty((cl.NP, 2))
+    jac = np.empty((cl.NP, 2, NQ))
+    gam = np.empty((cl.NP, 2))
+    M = np.empty((NQ, NQ))
+    Lf = np.empty((NQ, NQ))
+    h = np.empty(NQ)
+    Q = np.empty(NQ)
+    psi = np.empty(NJ)
+    psid = np.empty(NJ)
+    comp = np.empty((NJ, N_JOINT_TORQUE))
+    elements = np.zeros(N_ELEMENT)
+    k1 = np.empty(NY)
+    k2 = np.empty(NY)
+    k3 = np.empty(NY)
+    k4 = np.empty(NY)
+    ys = np.empty(NY)
+    for s in range(first, last):
+        t = t0 + s * dt
+        is_output = s % output_every == 0
+        code, detail = derivatives(t, y, k1, lp, jrows, neck, shoulder, muscles, m_time, m_value, m_start,
+                                   reference, head, hf_time, hf_value, hf_start, jstate, sstate, mstate,
+                                   pos, jac, gam, M, Lf, h, Q, psi, psid, comp, elements, is_output)
+        if code != ST_OK:
+            status[0], status[1], status[2] = code, s, detail
+            return
+        for p, pt in enumerate((cl.CM_HEAD, cl.CM_UPPER_TORSO, cl.J_HIP)):
+            for c in range(2):
+                a = gam[pt, c]
+                for k in range(NQ):
+                    a += jac[pt, c, k] * k1[NQ + k]
+                mu[s, 2 * p + c] = a
+        if is_output:
+            row = s // output_every
+            rec_y[row] = y
+            rec_qdd[row] = k1[NQ:2 * NQ]
+            rec_el[row] = elements
+        status[1] = s
+        if s == mu.shape[0] - 1:
+            break  # the final state is recorded, not advanced
+        # classical fourth-order Runge-Kutta
+        stages = (k2, k3, k4)
+        for i in range(3):
+            frac = 0.5 if i < 2 else 1.0
+            kprev = k1 if i == 0 else stages[i - 1]
+            for k in range(NY):
+                ys[k] = y[k] + frac * dt * kprev[k]
+            code, detail = derivatives(t + frac * dt, ys, stages[i], lp, jrows, neck, shoulder, muscles,
+                                       m_time, m_value, m_start, reference, head, hf_time, hf_value, hf_start,
+                                       jstate, sstate, mstate, pos, jac, gam, M, Lf, h, Q, psi, psid, comp,
+                                       elements, False)
+            if code != ST_OK:
+                status[0], status[1], status[2] = code, s, detail
+                return
+        for k in range(NY):
+            ys[k] = y[k] + dt / 6.0 * (k1[k] + 2.0 * k2[k] + 2.0 * k3[k] + k4[k])
+        for k in range(NY):
+            if not math.isfinite(ys[k]):
+                status[0], status[1], status[2] = ST_NONFINITE, s, k
+                return
+        for k in range(NQ):
+            limit = RUNAWAY_LINEAR if (k < 2 or k >= LN) else RUNAWAY_ANGULAR
+            if abs(ys[NQ + k]) > limit:
+                status[0], status[1], status[2] = ST_RUNAWAY, s, k
+                return
+        if ys[LN] <= 0.0:
+            status[0], status[1], status[2] = ST_NECK, s, LN
+            return
+        for k in range(NY):
+            y[k] = ys[k]
+        update_path_state(t + dt, dt, y, jrows, shoulder, muscles, m_time, m_value, m_start, reference,
+                          jstate, sstate, mstate, psi, psid)
+    status[0] = ST_OK
