@@ -72,24 +72,46 @@ AXIS_SIGN = np.array([-1.0, -1.0, -1.0, -1.0, 1.0, 1.0, 1.0, 1.0])
 _E, _N = 0, 1  # which unit vector a term uses
 
 
+#: Coordinates each point depends on (its nonzero Jacobian columns), -1 padded.
+_C2 = [X2, Z2]
+_NECK = _C2 + [TH2]
+_HEAD = _NECK + [THN, LN]
+_SPINE = _C2 + [TH2]
+_ARM = _C2 + [TH2, XS, ZS]
+_COLUMN_LISTS = (
+    _HEAD + [TH1], _C2, _SPINE + [TH3], _SPINE + [TH3, TH4], _SPINE + [TH3, TH4, TH5],
+    _SPINE + [TH3, TH4, TH5, TH6], _ARM + [TH7], _ARM + [TH7, TH8],
+    _HEAD, _NECK, _SPINE, _SPINE + [TH3], _SPINE + [TH3, TH4], _SPINE + [TH3, TH4, TH5],
+    _ARM, _ARM + [TH7], _C2 + [TH2],
+)
+COLUMNS = np.full((NP, 8), -1, dtype=np.int64)
+N_COLUMNS = np.zeros(NP, dtype=np.int64)
+for _p, _cols in enumerate(_COLUMN_LISTS):
+    COLUMNS[_p, :len(_cols)] = _cols
+    N_COLUMNS[_p] = len(_cols)
+
+
 @jit
 def _copy(src, dst, pos, jac, gam):
     pos[dst, 0] = pos[src, 0]
     pos[dst, 1] = pos[src, 1]
     gam[dst, 0] = gam[src, 0]
     gam[dst, 1] = gam[src, 1]
-    for k in range(NQ):
+    for i in range(N_COLUMNS[src]):
+        k = COLUMNS[src, i]
         jac[dst, 0, k] = jac[src, 0, k]
         jac[dst, 1, k] = jac[src, 1, k]
 
 
 @jit
-def _add(p, a, a_rate, a_col, kind, th_col, q, qd, pos, jac, gam):
-    """Add ``a * u(q[th_col])`` to point ``p``; ``a_col >= 0`` when ``a`` is coordinate ``a_col``."""
-    th = q[th_col]
+def _add(p, a, a_rate, a_col, kind, th_col, cs, qd, pos, jac, gam):
+    """Add ``a * u(q[th_col])`` to point ``p``; ``a_col >= 0`` when ``a`` is coordinate ``a_col``.
+
+    ``cs[k]`` holds (cos, sin) of coordinate k (computed once per evaluation).
+    """
     w = qd[th_col]
-    c = math.cos(th)
-    s = math.sin(th)
+    c = cs[th_col, 0]
+    s = cs[th_col, 1]
     if kind == _E:   # e = (c, -s), e' = (-s, -c), e'' = -e
         ux, uz, dx, dz = c, -s, -s, -c
     else:            # n = (s, c), n' = (c, -s) = e, n'' = -n
@@ -125,6 +147,10 @@ def kinematics(params, q, qd, pos, jac, gam):
     pos[:] = 0.0
     jac[:] = 0.0
     gam[:] = 0.0
+    cs = np.empty((NQ, 2))
+    for k in range(TH1, THN + 1):
+        cs[k, 0] = math.cos(q[k])
+        cs[k, 1] = math.sin(q[k])
     c2 = CM_UPPER_TORSO
     pos[c2, 0] = q[X2]
     pos[c2, 1] = q[Z2]
@@ -133,53 +159,53 @@ def kinematics(params, q, qd, pos, jac, gam):
     l2 = params[P_UPPER_TORSO_CM_TO_LOWER_NECK]
     # neck and head: j2 = c2 + l2 e(th2); j1 = j2 + Ln e(thn); c1 = j1 + l1 e(th1) + C n(th1)
     _copy(c2, J_LOWER_NECK, pos, jac, gam)
-    _add(J_LOWER_NECK, l2, 0.0, -1, _E, TH2, q, qd, pos, jac, gam)
+    _add(J_LOWER_NECK, l2, 0.0, -1, _E, TH2, cs, qd, pos, jac, gam)
     _copy(J_LOWER_NECK, J_UPPER_NECK, pos, jac, gam)
-    _add(J_UPPER_NECK, q[LN], qd[LN], LN, _E, THN, q, qd, pos, jac, gam)
+    _add(J_UPPER_NECK, q[LN], qd[LN], LN, _E, THN, cs, qd, pos, jac, gam)
     _copy(J_UPPER_NECK, CM_HEAD, pos, jac, gam)
-    _add(CM_HEAD, params[P_HEAD_CM_TO_UPPER_NECK], 0.0, -1, _E, TH1, q, qd, pos, jac, gam)
-    _add(CM_HEAD, params[P_UPPER_NECK_OFFSET], 0.0, -1, _N, TH1, q, qd, pos, jac, gam)
+    _add(CM_HEAD, params[P_HEAD_CM_TO_UPPER_NECK], 0.0, -1, _E, TH1, cs, qd, pos, jac, gam)
+    _add(CM_HEAD, params[P_UPPER_NECK_OFFSET], 0.0, -1, _N, TH1, cs, qd, pos, jac, gam)
     # torso chain down to the hip: distal axes are -e(th)
     _copy(c2, J_UPPER_SPINE, pos, jac, gam)
-    _add(J_UPPER_SPINE, -(params[P_UPPER_TORSO_LENGTH] - l2), 0.0, -1, _E, TH2, q, qd, pos, jac, gam)
+    _add(J_UPPER_SPINE, -(params[P_UPPER_TORSO_LENGTH] - l2), 0.0, -1, _E, TH2, cs, qd, pos, jac, gam)
     _copy(J_UPPER_SPINE, CM_MIDDLE_TORSO, pos, jac, gam)
-    _add(CM_MIDDLE_TORSO, -params[P_UPPER_SPINE_TO_MIDDLE_CM], 0.0, -1, _E, TH3, q, qd, pos, jac, gam)
+    _add(CM_MIDDLE_TORSO, -params[P_UPPER_SPINE_TO_MIDDLE_CM], 0.0, -1, _E, TH3, cs, qd, pos, jac, gam)
     _copy(J_UPPER_SPINE, J_LOWER_SPINE, pos, jac, gam)
-    _add(J_LOWER_SPINE, -params[P_MIDDLE_TORSO_LENGTH], 0.0, -1, _E, TH3, q, qd, pos, jac, gam)
+    _add(J_LOWER_SPINE, -params[P_MIDDLE_TORSO_LENGTH], 0.0, -1, _E, TH3, cs, qd, pos, jac, gam)
     _copy(J_LOWER_SPINE, CM_LOWER_TORSO, pos, jac, gam)
-    _add(CM_LOWER_TORSO, -params[P_LOWER_SPINE_TO_LOWER_CM], 0.0, -1, _E, TH4, q, qd, pos, jac, gam)
+    _add(CM_LOWER_TORSO, -params[P_LOWER_SPINE_TO_LOWER_CM], 0.0, -1, _E, TH4, cs, qd, pos, jac, gam)
     _copy(J_LOWER_SPINE, J_HIP, pos, jac, gam)
-    _add(J_HIP, -params[P_LOWER_TORSO_LENGTH], 0.0, -1, _E, TH4, q, qd, pos, jac, gam)
+    _add(J_HIP, -params[P_LOWER_TORSO_LENGTH], 0.0, -1, _E, TH4, cs, qd, pos, jac, gam)
     # leg: distal axes e(th)
     _copy(J_HIP, CM_UPPER_LEG, pos, jac, gam)
-    _add(CM_UPPER_LEG, params[P_HIP_TO_UPPER_LEG_CM], 0.0, -1, _E, TH5, q, qd, pos, jac, gam)
+    _add(CM_UPPER_LEG, params[P_HIP_TO_UPPER_LEG_CM], 0.0, -1, _E, TH5, cs, qd, pos, jac, gam)
     _copy(J_HIP, J_KNEE, pos, jac, gam)
-    _add(J_KNEE, params[P_UPPER_LEG_LENGTH], 0.0, -1, _E, TH5, q, qd, pos, jac, gam)
+    _add(J_KNEE, params[P_UPPER_LEG_LENGTH], 0.0, -1, _E, TH5, cs, qd, pos, jac, gam)
     _copy(J_KNEE, CM_LOWER_LEG, pos, jac, gam)
-    _add(CM_LOWER_LEG, params[P_KNEE_TO_LOWER_LEG_CM], 0.0, -1, _E, TH6, q, qd, pos, jac, gam)
+    _add(CM_LOWER_LEG, params[P_KNEE_TO_LOWER_LEG_CM], 0.0, -1, _E, TH6, cs, qd, pos, jac, gam)
     # shoulder: j9 = c2 + xr i2 + zr k2, j7 = j9 + xs i2 + zs k2 (i2 = -e, k2 = -n)
     _copy(c2, J_SHOULDER_REST, pos, jac, gam)
-    _add(J_SHOULDER_REST, -params[P_SHOULDER_REST_X], 0.0, -1, _E, TH2, q, qd, pos, jac, gam)
-    _add(J_SHOULDER_REST, -params[P_SHOULDER_REST_Z], 0.0, -1, _N, TH2, q, qd, pos, jac, gam)
+    _add(J_SHOULDER_REST, -params[P_SHOULDER_REST_X], 0.0, -1, _E, TH2, cs, qd, pos, jac, gam)
+    _add(J_SHOULDER_REST, -params[P_SHOULDER_REST_Z], 0.0, -1, _N, TH2, cs, qd, pos, jac, gam)
     _copy(J_SHOULDER_REST, J_SHOULDER, pos, jac, gam)
-    _add_axis(J_SHOULDER, q[XS], qd[XS], XS, _E, q, qd, pos, jac, gam)
-    _add_axis(J_SHOULDER, q[ZS], qd[ZS], ZS, _N, q, qd, pos, jac, gam)
+    _add_axis(J_SHOULDER, q[XS], qd[XS], XS, _E, cs, qd, pos, jac, gam)
+    _add_axis(J_SHOULDER, q[ZS], qd[ZS], ZS, _N, cs, qd, pos, jac, gam)
     # arm
     _copy(J_SHOULDER, CM_UPPER_ARM, pos, jac, gam)
-    _add(CM_UPPER_ARM, params[P_SHOULDER_TO_UPPER_ARM_CM], 0.0, -1, _E, TH7, q, qd, pos, jac, gam)
+    _add(CM_UPPER_ARM, params[P_SHOULDER_TO_UPPER_ARM_CM], 0.0, -1, _E, TH7, cs, qd, pos, jac, gam)
     _copy(J_SHOULDER, J_ELBOW, pos, jac, gam)
-    _add(J_ELBOW, params[P_UPPER_ARM_LENGTH], 0.0, -1, _E, TH7, q, qd, pos, jac, gam)
+    _add(J_ELBOW, params[P_UPPER_ARM_LENGTH], 0.0, -1, _E, TH7, cs, qd, pos, jac, gam)
     _copy(J_ELBOW, CM_LOWER_ARM, pos, jac, gam)
-    _add(CM_LOWER_ARM, params[P_ELBOW_TO_LOWER_ARM_CM], 0.0, -1, _E, TH8, q, qd, pos, jac, gam)
+    _add(CM_LOWER_ARM, params[P_ELBOW_TO_LOWER_ARM_CM], 0.0, -1, _E, TH8, cs, qd, pos, jac, gam)
 
 
 @jit
-def _add_axis(p, a, a_rate, a_col, kind, q, qd, pos, jac, gam):
+def _add_axis(p, a, a_rate, a_col, kind, cs, qd, pos, jac, gam):
     """Add a coordinate times an upper torso axis (i2 = -e(th2) or k2 = -n(th2))."""
     # -a u(th2): a negative coefficient whose coordinate column carries -u
-    _add(p, -a, -a_rate, -1, kind, TH2, q, qd, pos, jac, gam)
-    c = math.cos(q[TH2])
-    s = math.sin(q[TH2])
+    _add(p, -a, -a_rate, -1, kind, TH2, cs, qd, pos, jac, gam)
+    c = cs[TH2, 0]
+    s = cs[TH2, 1]
     if kind == _E:
         jac[p, 0, a_col] -= c
         jac[p, 1, a_col] += s
@@ -219,14 +245,16 @@ def assemble(params, jac, gam, qd, M, h):
             continue
         if mass == 0.0:
             continue
-        for i in range(NQ):
+        n = N_COLUMNS[p]
+        for a in range(n):
+            i = COLUMNS[p, a]
             jxi = jac[p, 0, i]
             jzi = jac[p, 1, i]
-            if jxi == 0.0 and jzi == 0.0:
-                continue
             h[i] += mass * (jxi * gam[p, 0] + jzi * gam[p, 1])
-            for j in range(i, NQ):
-                M[i, j] += mass * (jxi * jac[p, 0, j] + jzi * jac[p, 1, j])
+            for b in range(n):
+                j = COLUMNS[p, b]
+                if j >= i:
+                    M[i, j] += mass * (jxi * jac[p, 0, j] + jzi * jac[p, 1, j])
     for b in range(8):
         M[TH1 + b, TH1 + b] += params[P_INERTIA + b]
     for i in range(NQ):
