@@ -9,6 +9,8 @@ from pathlib import Path
 
 MANIFEST = ".mvma2d-files"
 STEP_CATEGORIES = {1}  # recorded at every integration step: figures draw them that finely
+#: categories drawn as figures by `run` (every category is written as CSV)
+FIGURE_CATEGORIES = (1, 10, 15, 46, 47, 48, 49)
 
 
 def _load(path):
@@ -83,7 +85,8 @@ def cmd_run(args) -> int:
     if result is None:
         return 1
     csv_names = [f"{categories.slug(n)}.csv" for n in result.categories]
-    fig_names = [f"{categories.slug(n)}.png" for n in result.categories]
+    drawn = [n for n in FIGURE_CATEGORIES if n in result.categories]
+    fig_names = [f"{categories.slug(n)}.png" for n in drawn]
     names = csv_names + fig_names + ["summary.txt", "result.npz"]
     try:
         prepare_folder(out, names, args.force)
@@ -91,7 +94,7 @@ def cmd_run(args) -> int:
         print(exc, file=sys.stderr)
         return 1
     result.to_csv(out)
-    for n, fig_name in zip(result.categories, fig_names):
+    for n, fig_name in zip(drawn, fig_names):
         fig = plot_category(result, n, every_step=n in STEP_CATEGORIES)
         fig.savefig(out / fig_name, dpi=120)
     result.save(out / "result.npz")

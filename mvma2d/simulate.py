@@ -28,8 +28,9 @@ _CAUSES = {
     L.ST_SINGULAR: ("the mass matrix is singular",
                     "a body with no mass or inertia, a zero neck length, or a matrix error bound (card 102 "
                     "field 8) too large for this linkage"),
-    L.ST_NONFINITE: ("the accelerations are not finite",
-                     "an element force that overflowed: check units and magnitudes of stiffnesses and tables"),
+    L.ST_NONFINITE: ("the solution is not finite",
+                     "an element force that overflowed: a stiff element with too large a step (try a smaller "
+                     "integration step, card 101 field 7), or stiffnesses and tables in the wrong units"),
     L.ST_RUNAWAY: ("the solution has run away",
                    "a stiff element (joint stop, neck or shoulder spring) integrated with too large a step: "
                    "try a smaller integration step (card 101 field 7)"),

@@ -85,8 +85,8 @@ def test_table_by_number_or_name_with_units_in_columns(result):
 
 
 def test_categories_not_computed_say_so(result):
-    with pytest.raises(KeyError, match="category 10 .Body Link Angles. is not computed"):
-        result.table(10)
+    with pytest.raises(KeyError, match="category 6 .Unfiltered Body Accelerations.*is not computed"):
+        result.table(6)
     with pytest.raises(KeyError, match="no output category 51"):
         result.table(51)
 
@@ -95,9 +95,9 @@ def test_category_switched_off_on_cards_107_111(deck):
     import copy
 
     d = copy.deepcopy(deck)
-    d.not_recorded = [1]
+    d.not_recorded = [1, 10]
     r = mvma2d.simulate(d)
-    assert r.categories == []
+    assert 1 not in r.categories and 10 not in r.categories and 13 in r.categories
     with pytest.raises(KeyError, match="was not recorded"):
         r.table(1)
 
@@ -114,7 +114,9 @@ def test_acceleration_editing_sets_small_values_to_zero(deck):
 
 
 def test_csv_reads_back_with_titles_on_top(result, tmp_path):
-    (path,) = result.to_csv(tmp_path)
+    paths = result.to_csv(tmp_path)
+    assert len(paths) == len(result.categories) > 20
+    path = paths[0]
     assert path.name == "01_vehicle_response.csv"
     head = path.read_text().splitlines()[:3]
     assert head[0] == "# MVMA 2-D TUTORIAL EXAMPLE #1"

@@ -15,8 +15,10 @@ def test_run_writes_tables_figures_summary_and_result(tmp_path, capsys):
     said = capsys.readouterr().out
     assert f"to {out}/" in said and "MVMA 2-D TUTORIAL EXAMPLE #1" in said
     names = sorted(p.name for p in out.iterdir())
-    assert names == sorted([MANIFEST, "01_vehicle_response.csv", "01_vehicle_response.png",
-                            "summary.txt", "result.npz"])
+    for name in (MANIFEST, "01_vehicle_response.csv", "01_vehicle_response.png", "10_body_link_angles.csv",
+                 "10_body_link_angles.png", "46_head_center_of_gravity_motion.csv", "summary.txt", "result.npz"):
+        assert name in names
+    assert sum(n.endswith(".csv") for n in names) > 20
     table = pd.read_csv(out / "01_vehicle_response.csv", comment="#")
     assert len(table) == 41
     assert (out / "01_vehicle_response.png").stat().st_size > 10_000

@@ -1,11 +1,17 @@
-"""Speed figures for the note and the README: run ``python validation/performance.py``.
+"""Speed figures for the notes and the README: ``python validation/performance.py``.
 
-Prints best-of-N wall times after compilation (the first call of a numba
-kernel compiles it or loads it from the cache; that is reported apart).
+Prints best-of-N wall times after compilation, and the first-call cost of the
+kernels with an empty and with a warm numba cache (each in a fresh process).
+The machine is shared and has two cores: run it on a quiet machine.
 """
 
 from __future__ import annotations
 
+import copy
+import os
+import subprocess
+import sys
+import tempfile
 import time
 import warnings
 from pathlib import Path
@@ -13,50 +19,71 @@ from pathlib import Path
 import numpy as np
 
 import mvma2d
-from mvma2d.core import vehicle as cv
+from mvma2d.deck import model as m
 from mvma2d.io.decks import deck_text, parse_deck
-from mvma2d.pack import pack
 
 ROOT = Path(__file__).resolve().parents[1]
 EXAMPLE_1 = ROOT / "decks" / "tutorial_example_1.dat"
 
 
-def best(fn, repeat=7, number=1):
+def best(fn, repeat=7):
     times = []
     for _ in range(repeat):
         start = time.perf_counter()
-        for _ in range(number):
-            fn()
-        times.append((time.perf_counter() - start) / number)
+        fn()
+        times.append(time.perf_counter() - start)
     return min(times)
+
+
+def every_element(deck):
+    """Example 1 with every joint element active: muscles at all eleven sites, viscous joints,
+    neck and shoulder dampers, on top of its stops, springs and friction."""
+    d = copy.deepcopy(deck)
+    activity = m.Table([0.0, 50.0, 170.0, 300.0], [0.0, 0.0, 100.0, 100.0])
+    for site in m.MUSCLE_SITES:
+        d.muscles[site] = m.Muscle(a1=10.0, a2=0.1, a3=0.01, activity=copy.deepcopy(activity))
+    for joint in d.joints:
+        joint.resistance.viscous = 0.05
+    d.shoulder.damping = 0.5
+    return d
+
+
+def first_call(cache_dir: str) -> float:
+    """Seconds for the first simulate() in a fresh process using this numba cache folder."""
+    code = ("import time, warnings; warnings.simplefilter('ignore'); import mvma2d; "
+            f"d = mvma2d.load_deck({str(EXAMPLE_1)!r}); t = time.perf_counter(); mvma2d.simulate(d); "
+            "print(time.perf_counter() - t)")
+    env = dict(os.environ, NUMBA_CACHE_DIR=cache_dir)
+    out = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True, check=True)
+    return float(out.stdout.strip().splitlines()[-1])
 
 
 def main():
     warnings.simplefilter("ignore", mvma2d.DeckWarning)
+    print(f"mvma2d {mvma2d.__version__}, numpy {np.__version__}, {os.cpu_count()} cores")
     text = EXAMPLE_1.read_text()
-    print(f"mvma2d {mvma2d.__version__}, numpy {np.__version__}")
-    print(f"read and check Example 1 card deck:   {best(lambda: parse_deck(text)) * 1e3:8.2f} ms")
+    print(f"read and check Example 1 (cards):      {best(lambda: parse_deck(text)) * 1e3:8.2f} ms")
     deck = mvma2d.load_deck(EXAMPLE_1)
     toml = deck_text(deck, "toml")
-    print(f"write Example 1 as TOML:               {best(lambda: deck_text(deck, 'toml')) * 1e3:8.2f} ms")
-    print(f"read and check Example 1 TOML:         {best(lambda: parse_deck(toml)) * 1e3:8.2f} ms")
-    print(f"write Example 1 as cards:              {best(lambda: deck_text(deck, 'cards')) * 1e3:8.2f} ms")
+    print(f"read and check Example 1 (TOML):       {best(lambda: parse_deck(toml)) * 1e3:8.2f} ms")
 
-    model = pack(deck)
-    v = model.vehicle
-    args = (v.x_time, v.x_accel, v.z_time, v.z_accel, v.pitch_time, v.pitch_accel,
-            v.frame, v.a, v.c, model.time.start, v.x0, v.vx0, v.z0, v.vz0, v.theta0, v.omega0)
-    start = time.perf_counter()
-    cv.vehicle_motion(np.zeros(1), *args, np.empty((1, cv.N_COLUMNS)))
-    print(f"first vehicle kernel call (compile or cache load): {(time.perf_counter() - start) * 1e3:8.1f} ms")
-    for dt_ms in (1.0, 0.1):
-        # every Runge-Kutta stage time of a 200 ms run: t, t + dt/2, t + dt
-        times = np.arange(0.0, 0.2 + 1e-12, dt_ms * 1e-3 / 2)
-        out = np.empty((times.size, cv.N_COLUMNS))
-        t = best(lambda times=times, out=out: cv.vehicle_motion(times, *args, out), number=20)
-        print(f"vehicle motion at every half step, 200 ms, dt = {dt_ms:g} ms ({times.size} times): "
-              f"{t * 1e6:8.1f} us")
-    print(f"mvma2d.simulate(Example 1), whole call: {best(lambda: mvma2d.simulate(deck)) * 1e3:8.2f} ms")
+    full = every_element(deck)
+    mvma2d.simulate(full)  # compile
+    for dt in (1.0, 0.1):
+        d = copy.deepcopy(full)
+        d.controls.integration_step = dt
+        runs = [mvma2d.simulate(d) for _ in range(5)]
+        wall = min(r.wall_time for r in runs)
+        steps = round((d.controls.end_time - d.controls.start_time) / dt)
+        print(f"200 ms, every joint element active, dt = {dt:g} ms: solver {wall * 1e3:8.2f} ms, "
+              f"{wall / steps * 1e6:6.2f} us per RK4 step ({steps} steps)")
+    total = best(lambda: mvma2d.simulate(deck), repeat=5)
+    print(f"mvma2d.simulate(Example 1) whole call, dt = 1 ms:  {total * 1e3:8.2f} ms")
+
+    with tempfile.TemporaryDirectory() as cache:
+        cold = first_call(cache)
+        warm = first_call(cache)
+    print(f"first simulate() in a new process: empty numba cache {cold:6.2f} s, warm cache {warm:6.2f} s")
 
 
 if __name__ == "__main__":

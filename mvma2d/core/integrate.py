@@ -45,6 +45,7 @@ from mvma2d.core.layout import (
     NJ,
     NQ,
     P_MATRIX_BOUND,
+    SH_RADIUS,
     ST_NECK,
     ST_NONFINITE,
     ST_OK,
@@ -82,6 +83,17 @@ def derivatives(t, y, dy, lp, jrows, neck, shoulder, muscles, m_time, m_value, m
     """
     q = y[:NQ]
     qd = y[NQ:2 * NQ]
+    worst = -1
+    ratio = 1.0
+    for k in range(NQ):  # a Runge-Kutta stage may run away before a step completes
+        if not (math.isfinite(q[k]) and math.isfinite(qd[k])):
+            return ST_NONFINITE, k
+        r = abs(qd[k]) / (RUNAWAY_LINEAR if (k < 2 or k >= LN) else RUNAWAY_ANGULAR)
+        if r > ratio:
+            worst = k
+            ratio = r
+    if worst >= 0:
+        return ST_RUNAWAY, worst  # the coordinate furthest beyond its limit
     cl.kinematics(lp, q, qd, pos, jac, gam)
     cl.assemble(lp, jac, gam, qd, M, h)
     Q[:] = 0.0
@@ -134,6 +146,12 @@ def derivatives(t, y, dy, lp, jrows, neck, shoulder, muscles, m_time, m_value, m
         yl = math.atan2(zs, xs) - reference[MS_SHOULDER_LINK]
         tl = jt.muscle_tension(muscles[MS_SHOULDER_LINK], act, yl, mstate[MS_SHOULDER_LINK])
         pl = jt.muscle_power(muscles[MS_SHOULDER_LINK], act, yl, mstate[MS_SHOULDER_LINK])
+        # the link angle is undefined at the rest point: fade the torque in over the first
+        # tenth of the sinus radius, so its force T/r on joint 7 stays bounded
+        r_on = 0.1 * shoulder[SH_RADIUS] if shoulder[SH_RADIUS] > 0.0 else 1.0e-3
+        fade = r / r_on if r < r_on else 1.0
+        tl *= fade
+        pl *= fade
         Q[XS] += -tl * zs / (r * r)
         Q[ZS] += tl * xs / (r * r)
     dy[ne + E_MUSCLE + MS_SHOULDER_EXCURSION] = pe
@@ -275,11 +293,6 @@ def run(first, last, t0, dt, output_every, y, lp, jrows, neck, shoulder, muscles
         for k in range(NY):
             if not math.isfinite(ys[k]):
                 status[0], status[1], status[2] = ST_NONFINITE, s, k
-                return
-        for k in range(NQ):
-            limit = RUNAWAY_LINEAR if (k < 2 or k >= LN) else RUNAWAY_ANGULAR
-            if abs(ys[NQ + k]) > limit:
-                status[0], status[1], status[2] = ST_RUNAWAY, s, k
                 return
         if ys[LN] <= 0.0:
             status[0], status[1], status[2] = ST_NECK, s, LN

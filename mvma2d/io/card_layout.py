@@ -464,7 +464,10 @@ _card(604, "pitch acceleration table", "vehicle", [
 _card(605, "head applied force, x component", "head force", [
     F(1, "count", INTEGER, "defined", "count"), F(2, "frame", INTEGER, "defined", "switch"),
     F(3, "point_x", NUMBER, "defined", _L), F(4, "point_z", NUMBER, "defined", _L),
-], data=DataLines("count"), status="defined", extra=("head_force",))
+], data=DataLines("count"), status="defined", extra=("head_force",),
+    note="Head axes are the head's link frame: x from the head centre of gravity toward the neck "
+         "(inferior for an upright head), z rearward (posterior). Figure 8-6's point, 4 in posterior and "
+         "1.2 in inferior, is (1.2, 4.0); field 2 is 0 for components in the inertial axes, 1 in head axes.")
 _card(606, "head applied force, z component", "head force", [
     F(1, "count", INTEGER, "defined", "count"),
 ], data=DataLines("count"), status="defined", extra=("head_force",))

@@ -11,6 +11,37 @@ import pandas as pd
 
 from mvma2d.core import vehicle as cv
 from mvma2d.deck import units
+from mvma2d.results.occupant import (
+    body_joint_absorbed_energies,
+    body_joint_coordinates,
+    body_joint_torques,
+    body_joint_velocities,
+    body_kinetic_energies,
+    body_link_angles,
+    body_link_angular_accelerations,
+    body_link_angular_velocities,
+    center_of_mass_moments,
+    center_of_mass_x_forces,
+    center_of_mass_z_forces,
+    chest_motion,
+    head_motion,
+    hip_motion,
+    joint_energy_friction,
+    joint_energy_stop,
+    joint_energy_viscous,
+    joint_relative_angle_velocities,
+    joint_relative_angles,
+    joint_torque_elastic,
+    joint_torque_friction,
+    joint_torque_stop,
+    joint_torque_viscous,
+    muscle_energies,
+    muscle_tension_forces,
+    neck_and_shoulder_forces,
+    neck_joint_coordinates,
+    neck_reaction_forces,
+    shoulder_joint_coordinates,
+)
 
 MPH = 0.44704      # m/s
 KMH = 1.0 / 3.6    # m/s
@@ -72,7 +103,38 @@ def vehicle_response(result, system: str, every_step: bool = False) -> pd.DataFr
 
 
 #: category -> builder(result, system, every_step) -> DataFrame
-BUILDERS = {1: vehicle_response}
+BUILDERS = {
+    1: vehicle_response,
+    5: neck_reaction_forces,
+    10: body_link_angles,
+    11: body_link_angular_velocities,
+    12: body_link_angular_accelerations,
+    13: body_joint_coordinates,
+    14: body_joint_velocities,
+    15: body_joint_torques,
+    16: body_joint_absorbed_energies,
+    17: body_kinetic_energies,
+    21: neck_joint_coordinates,
+    22: shoulder_joint_coordinates,
+    23: joint_torque_elastic,
+    24: joint_torque_stop,
+    25: joint_torque_friction,
+    26: joint_torque_viscous,
+    27: joint_energy_stop,
+    28: joint_energy_friction,
+    29: joint_energy_viscous,
+    30: center_of_mass_x_forces,
+    31: center_of_mass_z_forces,
+    32: center_of_mass_moments,
+    37: neck_and_shoulder_forces,
+    38: muscle_tension_forces,
+    39: muscle_energies,
+    46: head_motion,
+    47: chest_motion,
+    48: hip_motion,
+    49: joint_relative_angles,
+    50: joint_relative_angle_velocities,
+}
 
 
 def crash_pulse(result) -> dict:

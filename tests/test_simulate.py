@@ -1,0 +1,59 @@
+"""simulate's contract when a run cannot go on: say when, what and why; keep what was computed."""
+
+import copy
+
+import numpy as np
+import pytest
+
+import mvma2d
+from tests.conftest import DECKS
+
+
+@pytest.fixture(scope="module")
+def free_fall():
+    return mvma2d.load_deck(DECKS / "free_fall.dat")
+
+
+def test_a_runaway_stops_with_time_quantity_and_cause(free_fall):
+    d = copy.deepcopy(free_fall)
+    d.initial.angles[5] += 30.0          # knee well away from its natural angle ...
+    d.joints[5].resistance.elastic = 1e9  # ... on an absurdly stiff spring (in-lb/deg)
+    with pytest.raises(mvma2d.SimulationError) as exc:
+        mvma2d.simulate(d)
+    err = exc.value
+    assert "run away" in str(err) and "smaller integration step" in err.cause
+    assert err.quantity == "lower leg angle rate"   # the coordinate furthest beyond its limit
+    assert 0 <= err.time_ms < 200
+    result = err.result
+    assert not result.completed and "run away" in result.message
+    rows = result.histories["q"]
+    assert len(rows) >= 1 and np.isfinite(rows).all()       # what was computed, and only that
+    assert result.step_time[-1] * 1e3 == pytest.approx(err.time_ms)
+
+
+def test_the_execution_time_limit_stops_the_run(free_fall):
+    d = copy.deepcopy(free_fall)
+    d.controls.integration_step = 0.01   # 20000 steps: several chunks
+    d.controls.execution_time_limit = 1e-9
+    with pytest.raises(mvma2d.SimulationError) as exc:
+        mvma2d.simulate(d)
+    err = exc.value
+    assert "execution time limit" in str(err)
+    assert 0 < err.time_ms < 200
+    assert np.isfinite(err.result.histories["q"]).all()
+
+
+def test_progress_is_reported(free_fall):
+    seen = []
+    d = copy.deepcopy(free_fall)
+    d.controls.integration_step = 0.1
+    mvma2d.simulate(d, progress=seen.append)
+    assert seen == sorted(seen) and seen[-1] == 1.0 and len(seen) >= 4
+
+
+def test_a_singular_mass_matrix_is_reported(free_fall):
+    d = copy.deepcopy(free_fall)
+    d.controls.matrix_error_bound = 0.999999   # demands a near-diagonal mass matrix
+    with pytest.raises(mvma2d.SimulationError) as exc:
+        mvma2d.simulate(d)
+    assert "singular" in str(exc.value) and exc.value.time_ms == 0.0

@@ -1,0 +1,64 @@
+"""The issue's small decks against laws they must obey exactly.
+
+free_fall.dat: in a uniform gravity field a free linkage has no relative
+motion, and every point falls as z0 + g t^2/2 (RK4 integrates a quadratic
+exactly, so round-off is the tolerance).
+
+head_jerk.dat (Figure 8-6): internal forces cancel, so the linkage's linear
+momentum changes by the impulse of the applied force plus M g t. The force
+table is piecewise linear with corners on the 0.1 ms steps, which RK4
+integrates exactly: round-off again.
+"""
+
+import math
+
+import numpy as np
+import pytest
+
+import mvma2d
+from mvma2d.core import layout as L
+from mvma2d.core import linkage as cl
+from mvma2d.pack import pack
+from tests.conftest import DECKS
+
+
+def momentum(result):
+    """Linear momentum of every recorded row [N-s]."""
+    m = pack(result.deck)
+    q, qd, qdd = (result.histories[k] for k in ("q", "qd", "qdd"))
+    pos, vel, acc = (np.empty((len(q), cl.NP, 2)) for _ in range(3))
+    cl.point_motion(m.linkage, q, qd, qdd, pos, vel, acc)
+    masses = np.zeros(cl.NP)
+    masses[:8] = m.linkage[L.P_MASS:L.P_MASS + 8]
+    f = m.linkage[L.P_NECK_UPPER_FRACTION]
+    masses[cl.J_UPPER_NECK] = f * m.linkage[L.P_NECK_MASS]
+    masses[cl.J_LOWER_NECK] = (1 - f) * m.linkage[L.P_NECK_MASS]
+    return np.einsum("p,npc->nc", masses, vel), masses.sum()
+
+
+def test_free_fall_deck_falls_without_relative_motion():
+    r = mvma2d.simulate(mvma2d.load_deck(DECKS / "free_fall.dat"))
+    q = r.histories["q"]
+    t = r.time
+    np.testing.assert_allclose(q[:, L.TH1:] - q[0, L.TH1:], 0.0, atol=1e-9)
+    np.testing.assert_allclose(q[:, L.X2] - q[0, L.X2], 0.0, atol=1e-12)
+    np.testing.assert_allclose(q[:, L.Z2], q[0, L.Z2] + 0.5 * r.gravity * t**2, atol=1e-12)
+    assert r.completed and len(t) == 41
+
+
+def test_figure_8_6_head_force_changes_momentum_by_its_impulse():
+    deck = mvma2d.load_deck(DECKS / "head_jerk.dat")
+    r = mvma2d.simulate(deck)
+    p, mass = momentum(r)
+    hf = deck.head_force
+    lbs = 4.4482216152605
+    impulse = np.array([np.trapezoid(hf.fx.values, np.asarray(hf.fx.times) * 1e-3),
+                        np.trapezoid(hf.fz.values, np.asarray(hf.fz.times) * 1e-3)]) * lbs
+    t_end = r.time[-1]
+    expected = p[0] + impulse + np.array([0.0, mass * r.gravity * t_end])
+    np.testing.assert_allclose(p[-1], expected, rtol=0, atol=1e-9 * np.abs(expected).max())
+    # the impulse points forward and up, 30 deg above the horizontal (z down); the deck rounds
+    # each force value to 0.01 lb of ~400 lb, which can tilt it by up to 0.01/400 rad = 0.0014 deg
+    assert math.degrees(math.atan2(-impulse[1], impulse[0])) == pytest.approx(30.0, abs=2e-3)
+    # and the head answers it: it turns relative to the torso
+    assert np.ptp(np.degrees(r.histories["q"][:, L.TH1] - r.histories["q"][:, L.THN])) > 1.0
