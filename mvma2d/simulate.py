@@ -128,7 +128,7 @@ def simulate(deck: Deck, *, progress: Callable[[float], None] | None = None) -> 
     jstate = np.zeros((L.NJ, L.N_JOINT_STATE))
     sstate = np.zeros(L.N_SHOULDER_STATE)
     mstate = np.zeros((L.N_MUSCLE_SITE, L.N_MUSCLE_STATE))
-    status = np.zeros(3, dtype=np.int64)
+    status = np.zeros(4, dtype=np.int64)
 
     def call(first, last, y_, jstate_, sstate_, mstate_, rec_y_, rec_qdd_, rec_el_, mu_):
         ci.run(first, last, tc.start, tc.step, tc.output_every, y_, model.linkage, f.joints, f.neck, f.shoulder,
@@ -156,8 +156,10 @@ def simulate(deck: Deck, *, progress: Callable[[float], None] | None = None) -> 
             message = f"the execution time limit of {limit:g} s (card 102 field 9) was reached"
             break
     wall = _time.perf_counter() - start
-    reached = int(status[1]) if (status[0] != L.ST_OK or message) else tc.n_steps
-    rows = reached // tc.output_every + 1
+    failed = status[0] != L.ST_OK or bool(message)
+    at = int(status[1]) if failed else tc.n_steps       # the step reached (or that failed)
+    reached = at if (not failed or status[3]) else at - 1  # the last step recorded
+    rows = reached // tc.output_every + 1 if reached >= 0 else 0
     histories = {
         "step_time": times[:reached + 1], "step_vehicle": vehicle[:reached + 1], "mu": mu[:reached + 1],
         "q": rec_y[:rows, :L.NQ], "qd": rec_y[:rows, L.NQ:2 * L.NQ], "energy": rec_y[:rows, 2 * L.NQ:],
@@ -165,8 +167,8 @@ def simulate(deck: Deck, *, progress: Callable[[float], None] | None = None) -> 
     }
     result = Result(deck, histories, model.gravity, tc.output_every, wall_time=wall,
                     meta={"compile_time": compile_time})
-    if status[0] != L.ST_OK or message:
-        t_ms = times[min(reached, tc.n_steps)] * 1e3
+    if failed:
+        t_ms = times[at] * 1e3
         if message:
             what, quantity, cause = message, None, "a long run or a too small integration step"
         else:

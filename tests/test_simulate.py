@@ -26,9 +26,9 @@ def test_a_runaway_stops_with_time_quantity_and_cause(free_fall):
     assert 0 <= err.time_ms < 200
     result = err.result
     assert not result.completed and "run away" in result.message
-    rows = result.histories["q"]
-    assert len(rows) >= 1 and np.isfinite(rows).all()       # what was computed, and only that
-    assert result.step_time[-1] * 1e3 == pytest.approx(err.time_ms)
+    for name in ("q", "qd", "qdd", "elements", "mu"):  # what was computed, and only that
+        assert len(result.histories[name]) >= 1 and np.isfinite(result.histories[name]).all(), name
+    assert result.step_time[-1] * 1e3 <= err.time_ms
 
 
 def test_the_execution_time_limit_stops_the_run(free_fall):
@@ -57,3 +57,4 @@ def test_a_singular_mass_matrix_is_reported(free_fall):
     with pytest.raises(mvma2d.SimulationError) as exc:
         mvma2d.simulate(d)
     assert "singular" in str(exc.value) and exc.value.time_ms == 0.0
+    assert len(exc.value.result.histories["q"]) == 0   # nothing was computed, and nothing is pretended

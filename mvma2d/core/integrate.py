@@ -74,10 +74,12 @@ def _table(times, values, start, stop, t):
 @jit
 def derivatives(t, y, dy, lp, jrows, neck, shoulder, muscles, m_time, m_value, m_start,
                 reference, head, hf_time, hf_value, hf_start,
-                jstate, sstate, mstate, pos, jac, gam, M, Lf, h, Q, psi, psid, comp, elements, record):
+                jstate, sstate, mstate, pos, jac, gam, M, Lf, h, Q, psi, psid, comp, elements, record,
+                rp, Jp, gp):
     """dy/dt at (t, y); returns (status, detail).
 
-    ``record`` fills ``elements`` with the element outputs (EL_* layout).
+    ``record`` fills ``elements`` with the element outputs (EL_* layout);
+    ``rp``, ``Jp``, ``gp`` are scratch for the point of the head force.
     ``reference`` holds each muscle site's deformation origin (its value at
     the start time) in MUSCLE_SITES order.
     """
@@ -160,9 +162,6 @@ def derivatives(t, y, dy, lp, jrows, neck, shoulder, muscles, m_time, m_value, m
     if head[HF_ON] != 0.0:
         fx = _table(hf_time, hf_value, hf_start[0], hf_start[1], t)
         fz = _table(hf_time, hf_value, hf_start[1], hf_start[2], t)
-        rp = np.empty(2)
-        Jp = np.empty((2, NQ))
-        gp = np.empty(2)
         cl.point(cl.CM_HEAD, HEAD, head[HF_POINT_X], head[HF_POINT_Z], q, qd, pos, jac, gam, rp, Jp, gp)
         if head[HF_FRAME] != 0.0:  # head axes i1 = -e(th1), k1 = -n(th1)
             c = math.cos(q[TH1])
@@ -232,8 +231,9 @@ def run(first, last, t0, dt, output_every, y, lp, jrows, neck, shoulder, muscles
     ``y`` (NY,) is advanced in place. Rows ``s // output_every`` of ``rec_y``
     (y), ``rec_qdd`` and ``rec_el`` are filled at output steps; ``mu[s]``
     gets the inertial accelerations of the head and upper torso centres of
-    mass and the hip joint at every step. ``status`` (3,) receives (code,
-    step reached, detail); on failure ``y`` holds the last good state.
+    mass and the hip joint at every step. ``status`` (4,) receives (code,
+    step reached, detail, whether that step was recorded); on failure ``y``
+    holds the state that failed.
     """
     pos = np.empty((cl.NP, 2))
     jac = np.empty((cl.NP, 2, NQ))
@@ -246,6 +246,9 @@ def run(first, last, t0, dt, output_every, y, lp, jrows, neck, shoulder, muscles
     psid = np.empty(NJ)
     comp = np.empty((NJ, N_JOINT_TORQUE))
     elements = np.zeros(N_ELEMENT)
+    rp = np.empty(2)
+    Jp = np.empty((2, NQ))
+    gp = np.empty(2)
     k1 = np.empty(NY)
     k2 = np.empty(NY)
     k3 = np.empty(NY)
@@ -256,9 +259,9 @@ def run(first, last, t0, dt, output_every, y, lp, jrows, neck, shoulder, muscles
         is_output = s % output_every == 0
         code, detail = derivatives(t, y, k1, lp, jrows, neck, shoulder, muscles, m_time, m_value, m_start,
                                    reference, head, hf_time, hf_value, hf_start, jstate, sstate, mstate,
-                                   pos, jac, gam, M, Lf, h, Q, psi, psid, comp, elements, is_output)
-        if code != ST_OK:
-            status[0], status[1], status[2] = code, s, detail
+                                   pos, jac, gam, M, Lf, h, Q, psi, psid, comp, elements, is_output, rp, Jp, gp)
+        if code != ST_OK:  # step s is not recorded
+            status[0], status[1], status[2], status[3] = code, s, detail, 0
             return
         for p, pt in enumerate((cl.CM_HEAD, cl.CM_UPPER_TORSO, cl.J_HIP)):
             for c in range(2):
@@ -272,6 +275,7 @@ def run(first, last, t0, dt, output_every, y, lp, jrows, neck, shoulder, muscles
             rec_qdd[row] = k1[NQ:2 * NQ]
             rec_el[row] = elements
         status[1] = s
+        status[3] = 1
         if s == mu.shape[0] - 1:
             break  # the final state is recorded, not advanced
         # classical fourth-order Runge-Kutta
@@ -284,7 +288,7 @@ def run(first, last, t0, dt, output_every, y, lp, jrows, neck, shoulder, muscles
             code, detail = derivatives(t + frac * dt, ys, stages[i], lp, jrows, neck, shoulder, muscles,
                                        m_time, m_value, m_start, reference, head, hf_time, hf_value, hf_start,
                                        jstate, sstate, mstate, pos, jac, gam, M, Lf, h, Q, psi, psid, comp,
-                                       elements, False)
+                                       elements, False, rp, Jp, gp)
             if code != ST_OK:
                 status[0], status[1], status[2] = code, s, detail
                 return

@@ -55,7 +55,7 @@ def integrate(m, qd0):
     rec_qdd = np.zeros((n_out, L.NQ))
     rec_el = np.zeros((n_out, L.N_ELEMENT))
     mu = np.zeros((tc.n_steps + 1, 6))
-    status = np.zeros(3, dtype=np.int64)
+    status = np.zeros(4, dtype=np.int64)
     ci.run(0, tc.n_steps + 1, tc.start, tc.step, tc.output_every, y, m.linkage, f.joints, f.neck, f.shoulder,
            f.muscles, f.muscle_time, f.muscle_value, f.muscle_start, f.reference, f.head, f.head_time,
            f.head_value, f.head_start, np.zeros((L.NJ, L.N_JOINT_STATE)), np.zeros(L.N_SHOULDER_STATE),
