@@ -239,7 +239,7 @@ def run(first, last, t0, dt, output_every, y, lp, jrows, neck, shoulder, muscles
     jac = np.empty((cl.NP, 2, NQ))
     gam = np.empty((cl.NP, 2))
     M = np.empty((NQ, NQ))
-    Lf = np.empty((NQ, NQ))
+    Lf = np.empty((NQ, NQ + 1))
     h = np.empty(NQ)
     Q = np.empty(NQ)
     psi = np.empty(NJ)

@@ -104,14 +104,12 @@ def _copy(src, dst, pos, jac, gam):
 
 
 @jit
-def _add(p, a, a_rate, a_col, kind, th_col, cs, qd, pos, jac, gam):
+def _add(p, a, a_rate, a_col, kind, th_col, c, s, qd, pos, jac, gam):
     """Add ``a * u(q[th_col])`` to point ``p``; ``a_col >= 0`` when ``a`` is coordinate ``a_col``.
 
-    ``cs[k]`` holds (cos, sin) of coordinate k (computed once per evaluation).
+    ``c, s`` are the cosine and sine of that angle (computed once per evaluation).
     """
     w = qd[th_col]
-    c = cs[th_col, 0]
-    s = cs[th_col, 1]
     if kind == _E:   # e = (c, -s), e' = (-s, -c), e'' = -e
         ux, uz, dx, dz = c, -s, -s, -c
     else:            # n = (s, c), n' = (c, -s) = e, n'' = -n
@@ -147,82 +145,74 @@ def kinematics(params, q, qd, pos, jac, gam):
     pos[:] = 0.0
     jac[:] = 0.0
     gam[:] = 0.0
-    cs = np.empty((NQ, 2))
-    for k in range(TH1, THN + 1):
-        cs[k, 0] = math.cos(q[k])
-        cs[k, 1] = math.sin(q[k])
-    c2 = CM_UPPER_TORSO
-    pos[c2, 0] = q[X2]
-    pos[c2, 1] = q[Z2]
-    jac[c2, 0, X2] = 1.0
-    jac[c2, 1, Z2] = 1.0
+    c1, s1 = math.cos(q[TH1]), math.sin(q[TH1])
+    c2, s2 = math.cos(q[TH2]), math.sin(q[TH2])
+    c3, s3 = math.cos(q[TH3]), math.sin(q[TH3])
+    c4, s4 = math.cos(q[TH4]), math.sin(q[TH4])
+    c5, s5 = math.cos(q[TH5]), math.sin(q[TH5])
+    c6, s6 = math.cos(q[TH6]), math.sin(q[TH6])
+    c7, s7 = math.cos(q[TH7]), math.sin(q[TH7])
+    c8, s8 = math.cos(q[TH8]), math.sin(q[TH8])
+    cn, sn = math.cos(q[THN]), math.sin(q[THN])
+    base = CM_UPPER_TORSO
+    pos[base, 0] = q[X2]
+    pos[base, 1] = q[Z2]
+    jac[base, 0, X2] = 1.0
+    jac[base, 1, Z2] = 1.0
     l2 = params[P_UPPER_TORSO_CM_TO_LOWER_NECK]
     # neck and head: j2 = c2 + l2 e(th2); j1 = j2 + Ln e(thn); c1 = j1 + l1 e(th1) + C n(th1)
-    _copy(c2, J_LOWER_NECK, pos, jac, gam)
-    _add(J_LOWER_NECK, l2, 0.0, -1, _E, TH2, cs, qd, pos, jac, gam)
+    _copy(base, J_LOWER_NECK, pos, jac, gam)
+    _add(J_LOWER_NECK, l2, 0.0, -1, _E, TH2, c2, s2, qd, pos, jac, gam)
     _copy(J_LOWER_NECK, J_UPPER_NECK, pos, jac, gam)
-    _add(J_UPPER_NECK, q[LN], qd[LN], LN, _E, THN, cs, qd, pos, jac, gam)
+    _add(J_UPPER_NECK, q[LN], qd[LN], LN, _E, THN, cn, sn, qd, pos, jac, gam)
     _copy(J_UPPER_NECK, CM_HEAD, pos, jac, gam)
-    _add(CM_HEAD, params[P_HEAD_CM_TO_UPPER_NECK], 0.0, -1, _E, TH1, cs, qd, pos, jac, gam)
-    _add(CM_HEAD, params[P_UPPER_NECK_OFFSET], 0.0, -1, _N, TH1, cs, qd, pos, jac, gam)
+    _add(CM_HEAD, params[P_HEAD_CM_TO_UPPER_NECK], 0.0, -1, _E, TH1, c1, s1, qd, pos, jac, gam)
+    _add(CM_HEAD, params[P_UPPER_NECK_OFFSET], 0.0, -1, _N, TH1, c1, s1, qd, pos, jac, gam)
     # torso chain down to the hip: distal axes are -e(th)
-    _copy(c2, J_UPPER_SPINE, pos, jac, gam)
-    _add(J_UPPER_SPINE, -(params[P_UPPER_TORSO_LENGTH] - l2), 0.0, -1, _E, TH2, cs, qd, pos, jac, gam)
+    _copy(base, J_UPPER_SPINE, pos, jac, gam)
+    _add(J_UPPER_SPINE, -(params[P_UPPER_TORSO_LENGTH] - l2), 0.0, -1, _E, TH2, c2, s2, qd, pos, jac, gam)
     _copy(J_UPPER_SPINE, CM_MIDDLE_TORSO, pos, jac, gam)
-    _add(CM_MIDDLE_TORSO, -params[P_UPPER_SPINE_TO_MIDDLE_CM], 0.0, -1, _E, TH3, cs, qd, pos, jac, gam)
+    _add(CM_MIDDLE_TORSO, -params[P_UPPER_SPINE_TO_MIDDLE_CM], 0.0, -1, _E, TH3, c3, s3, qd, pos, jac, gam)
     _copy(J_UPPER_SPINE, J_LOWER_SPINE, pos, jac, gam)
-    _add(J_LOWER_SPINE, -params[P_MIDDLE_TORSO_LENGTH], 0.0, -1, _E, TH3, cs, qd, pos, jac, gam)
+    _add(J_LOWER_SPINE, -params[P_MIDDLE_TORSO_LENGTH], 0.0, -1, _E, TH3, c3, s3, qd, pos, jac, gam)
     _copy(J_LOWER_SPINE, CM_LOWER_TORSO, pos, jac, gam)
-    _add(CM_LOWER_TORSO, -params[P_LOWER_SPINE_TO_LOWER_CM], 0.0, -1, _E, TH4, cs, qd, pos, jac, gam)
+    _add(CM_LOWER_TORSO, -params[P_LOWER_SPINE_TO_LOWER_CM], 0.0, -1, _E, TH4, c4, s4, qd, pos, jac, gam)
     _copy(J_LOWER_SPINE, J_HIP, pos, jac, gam)
-    _add(J_HIP, -params[P_LOWER_TORSO_LENGTH], 0.0, -1, _E, TH4, cs, qd, pos, jac, gam)
+    _add(J_HIP, -params[P_LOWER_TORSO_LENGTH], 0.0, -1, _E, TH4, c4, s4, qd, pos, jac, gam)
     # leg: distal axes e(th)
     _copy(J_HIP, CM_UPPER_LEG, pos, jac, gam)
-    _add(CM_UPPER_LEG, params[P_HIP_TO_UPPER_LEG_CM], 0.0, -1, _E, TH5, cs, qd, pos, jac, gam)
+    _add(CM_UPPER_LEG, params[P_HIP_TO_UPPER_LEG_CM], 0.0, -1, _E, TH5, c5, s5, qd, pos, jac, gam)
     _copy(J_HIP, J_KNEE, pos, jac, gam)
-    _add(J_KNEE, params[P_UPPER_LEG_LENGTH], 0.0, -1, _E, TH5, cs, qd, pos, jac, gam)
+    _add(J_KNEE, params[P_UPPER_LEG_LENGTH], 0.0, -1, _E, TH5, c5, s5, qd, pos, jac, gam)
     _copy(J_KNEE, CM_LOWER_LEG, pos, jac, gam)
-    _add(CM_LOWER_LEG, params[P_KNEE_TO_LOWER_LEG_CM], 0.0, -1, _E, TH6, cs, qd, pos, jac, gam)
+    _add(CM_LOWER_LEG, params[P_KNEE_TO_LOWER_LEG_CM], 0.0, -1, _E, TH6, c6, s6, qd, pos, jac, gam)
     # shoulder: j9 = c2 + xr i2 + zr k2, j7 = j9 + xs i2 + zs k2 (i2 = -e, k2 = -n)
-    _copy(c2, J_SHOULDER_REST, pos, jac, gam)
-    _add(J_SHOULDER_REST, -params[P_SHOULDER_REST_X], 0.0, -1, _E, TH2, cs, qd, pos, jac, gam)
-    _add(J_SHOULDER_REST, -params[P_SHOULDER_REST_Z], 0.0, -1, _N, TH2, cs, qd, pos, jac, gam)
+    _copy(base, J_SHOULDER_REST, pos, jac, gam)
+    _add(J_SHOULDER_REST, -params[P_SHOULDER_REST_X], 0.0, -1, _E, TH2, c2, s2, qd, pos, jac, gam)
+    _add(J_SHOULDER_REST, -params[P_SHOULDER_REST_Z], 0.0, -1, _N, TH2, c2, s2, qd, pos, jac, gam)
     _copy(J_SHOULDER_REST, J_SHOULDER, pos, jac, gam)
-    _add_axis(J_SHOULDER, q[XS], qd[XS], XS, _E, cs, qd, pos, jac, gam)
-    _add_axis(J_SHOULDER, q[ZS], qd[ZS], ZS, _N, cs, qd, pos, jac, gam)
+    _add_axis(J_SHOULDER, q[XS], qd[XS], XS, _E, c2, s2, qd, pos, jac, gam)
+    _add_axis(J_SHOULDER, q[ZS], qd[ZS], ZS, _N, c2, s2, qd, pos, jac, gam)
     # arm
     _copy(J_SHOULDER, CM_UPPER_ARM, pos, jac, gam)
-    _add(CM_UPPER_ARM, params[P_SHOULDER_TO_UPPER_ARM_CM], 0.0, -1, _E, TH7, cs, qd, pos, jac, gam)
+    _add(CM_UPPER_ARM, params[P_SHOULDER_TO_UPPER_ARM_CM], 0.0, -1, _E, TH7, c7, s7, qd, pos, jac, gam)
     _copy(J_SHOULDER, J_ELBOW, pos, jac, gam)
-    _add(J_ELBOW, params[P_UPPER_ARM_LENGTH], 0.0, -1, _E, TH7, cs, qd, pos, jac, gam)
+    _add(J_ELBOW, params[P_UPPER_ARM_LENGTH], 0.0, -1, _E, TH7, c7, s7, qd, pos, jac, gam)
     _copy(J_ELBOW, CM_LOWER_ARM, pos, jac, gam)
-    _add(CM_LOWER_ARM, params[P_ELBOW_TO_LOWER_ARM_CM], 0.0, -1, _E, TH8, cs, qd, pos, jac, gam)
+    _add(CM_LOWER_ARM, params[P_ELBOW_TO_LOWER_ARM_CM], 0.0, -1, _E, TH8, c8, s8, qd, pos, jac, gam)
 
 
 @jit
-def _add_axis(p, a, a_rate, a_col, kind, cs, qd, pos, jac, gam):
-    """Add a coordinate times an upper torso axis (i2 = -e(th2) or k2 = -n(th2))."""
+def _add_axis(p, a, a_rate, a_col, kind, c, s, qd, pos, jac, gam):
+    """Add a coordinate times an upper torso axis (i2 = -e(th2) or k2 = -n(th2)); c, s of th2."""
     # -a u(th2): a negative coefficient whose coordinate column carries -u
-    _add(p, -a, -a_rate, -1, kind, TH2, cs, qd, pos, jac, gam)
-    c = cs[TH2, 0]
-    s = cs[TH2, 1]
+    _add(p, -a, -a_rate, -1, kind, TH2, c, s, qd, pos, jac, gam)
     if kind == _E:
         jac[p, 0, a_col] -= c
         jac[p, 1, a_col] += s
     else:
         jac[p, 0, a_col] -= s
         jac[p, 1, a_col] -= c
-
-
-@jit
-def _point_masses(params, masses):
-    """Mass at each point: body masses at their centres, the neck mass at joints 1 and 2."""
-    masses[:] = 0.0
-    for b in range(8):
-        masses[b] = params[P_MASS + b]
-    f = params[P_NECK_UPPER_FRACTION]
-    masses[J_UPPER_NECK] = f * params[P_NECK_MASS]
-    masses[J_LOWER_NECK] = (1.0 - f) * params[P_NECK_MASS]
 
 
 @jit
@@ -302,37 +292,57 @@ def mass_matrix(params, q, qd, M, h):
     assemble(params, jac, gam, qd, M, h)
 
 
+#: Elimination order: the head, spine-and-leg and arm branches, then the upper torso base.
+#: No point depends on coordinates of two branches, so M couples branches only through the
+#: base (an arrowhead of blocks) and its Cholesky factor has no entries between branches.
+ORDER = np.array([TH1, THN, LN, TH3, TH4, TH5, TH6, TH7, TH8, XS, ZS, X2, Z2, TH2])
+_BRANCH_START = np.array([0, 0, 0, 3, 3, 3, 3, 7, 7, 7, 7, 0, 0, 0])  # first column a row can reach
+_IS_BASE = np.array([False] * 11 + [True] * 3)
+
+
 @jit
 def solve(M, rhs, bound, x, L):
-    """Solve M x = rhs by Cholesky factorisation; return the first failing pivot or -1.
+    """Solve M x = rhs for the linkage's mass matrix by block-sparse Cholesky factorisation.
 
-    A pivot is singular when it falls below ``bound`` times its diagonal entry
-    (the deck's relative error bound, card 102 field 8). ``L`` is scratch (n, n).
+    Works in the elimination ``ORDER``, skipping the entries between branches,
+    which are zero. Returns the coordinate of the first failing pivot, or -1:
+    a pivot fails when it falls below ``bound`` times its diagonal entry (the
+    deck's relative error bound, card 102 field 8). ``L`` is scratch (14, 15):
+    the factor, and in its last column the permuted solution.
     """
-    n = M.shape[0]
+    n = NQ
     for j in range(n):
-        s = M[j, j]
-        for k in range(j):
+        cj = ORDER[j]
+        k0 = _BRANCH_START[j]
+        s = M[cj, cj]
+        for k in range(k0, j):
             s -= L[j, k] * L[j, k]
-        if not s > bound * M[j, j]:
-            return j
+        if not s > bound * M[cj, cj]:
+            return cj
         d = math.sqrt(s)
         L[j, j] = d
         for i in range(j + 1, n):
-            t = M[i, j]
-            for k in range(j):
+            if not (_IS_BASE[i] or _BRANCH_START[i] == k0) or (_IS_BASE[j] and not _IS_BASE[i]):
+                L[i, j] = 0.0
+                continue
+            t = M[ORDER[i], cj]
+            for k in range(max(_BRANCH_START[i], k0), j):
                 t -= L[i, k] * L[j, k]
             L[i, j] = t / d
-    for i in range(n):
-        t = rhs[i]
-        for k in range(i):
-            t -= L[i, k] * x[k]
-        x[i] = t / L[i, i]
-    for i in range(n - 1, -1, -1):
-        t = x[i]
+    y = n  # column of L holding the permuted right-hand side, then the solution
+    for i in range(n):  # forward: L y = P rhs
+        t = rhs[ORDER[i]]
+        for k in range(_BRANCH_START[i], i):
+            t -= L[i, k] * L[k, y]
+        L[i, y] = t / L[i, i]
+    for i in range(n - 1, -1, -1):  # backward: L^T z = y, then x = P^T z
+        t = L[i, y]
         for k in range(i + 1, n):
-            t -= L[k, i] * x[k]
-        x[i] = t / L[i, i]
+            if _IS_BASE[k] or (_BRANCH_START[k] == _BRANCH_START[i] and not _IS_BASE[i]):
+                t -= L[k, i] * L[k, y]
+        L[i, y] = t / L[i, i]
+    for i in range(n):
+        x[ORDER[i]] = L[i, y]
     return -1
 
 
