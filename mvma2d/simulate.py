@@ -56,7 +56,7 @@ def vehicle_history(model: Model, times: np.ndarray) -> np.ndarray:
 
 
 def _warn_widened_friction(deck: Deck, model: Model) -> None:
-    """Say where the deck's friction ramps were too steep for its integration step."""
+    """Say, in one warning, where the deck's friction ramps were too steep for its integration step."""
     import math
     import warnings
 
@@ -64,20 +64,21 @@ def _warn_widened_friction(deck: Deck, model: Model) -> None:
     from mvma2d.errors import DeckWarning
 
     used = model.forces.joints[:, L.J_THRESHOLD]
+    widened = []
     for row in range(L.N_JOINT_ROWS):
         j = row if row < L.NJ else row - L.JR_EXTENSION
         res = deck.joints[j].resistance if row < L.NJ else deck.joints[j].extension
         if res is None or res.friction_torque == 0:
             continue
-        given = math.radians(res.friction_threshold)
-        if used[row] > given * (1 + 1e-12):
+        if used[row] > math.radians(res.friction_threshold) * (1 + 1e-12):
             card = 205 + j if row < L.NJ else 215 + j
-            warnings.warn(DeckWarning(
-                f"card {card} field 6: the friction ramp of joint {j + 1} ({JOINT_NAMES[j].replace('_', '-')}) "
-                f"is too steep for a {deck.controls.integration_step:g} ms step; its velocity threshold is "
-                f"widened from {res.friction_threshold:g} to {math.degrees(used[row]):.4g} deg/s so the "
-                "step stays stable (slide 2-14; a smaller integration step keeps more of the given ramp)"),
-                stacklevel=3)
+            widened.append(f"joint {j + 1} ({JOINT_NAMES[j].replace('_', '-')}, card {card} field 6) "
+                           f"{res.friction_threshold:g} -> {math.degrees(used[row]):.4g} deg/s")
+    if widened:
+        warnings.warn(DeckWarning(
+            f"joint friction ramps too steep for a {deck.controls.integration_step:g} ms step; their velocity "
+            "thresholds are widened so the explicit step stays stable (slide 2-14; a smaller integration "
+            "step keeps more of the given ramp): " + "; ".join(widened)), stacklevel=3)
 
 
 def simulate(deck: Deck, *, progress: Callable[[float], None] | None = None) -> Result:

@@ -1,0 +1,48 @@
+"""Joint friction ramps: widened where the step cannot integrate them, kept where it can."""
+
+import copy
+import math
+import warnings
+
+import numpy as np
+import pytest
+
+import mvma2d
+from mvma2d.core import layout as L
+from mvma2d.pack import pack
+from tests.conftest import DECKS
+
+
+@pytest.fixture(scope="module")
+def example_1():
+    return mvma2d.load_deck(DECKS / "tutorial_example_1.dat")
+
+
+def test_example_1_ramps_are_widened_and_said_once(example_1):
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always", mvma2d.DeckWarning)
+        mvma2d.simulate(example_1)
+    said = [str(w.message) for w in caught if "friction ramps" in str(w.message)]
+    assert len(said) == 1 and "joint 3 (upper-spine, card 207 field 6) 1 ->" in said[0]
+
+
+def test_widened_ramp_keeps_the_step_stable(example_1):
+    """RK4 on a damper of rate lambda is stable for lambda dt < 2.79; each ramp gets <= 0.5."""
+    m = pack(example_1)
+    thresholds = m.forces.joints[:, L.J_THRESHOLD]
+    assert np.all(thresholds >= math.radians(1.0))
+    assert thresholds[2] > math.radians(500)   # the spine, on the light middle torso
+    # and the free fall of Example 1's occupant stays a free fall: no friction chatter
+    r = mvma2d.simulate(example_1)
+    mu = r.histories["mu"]
+    np.testing.assert_allclose(mu[:, [1, 3, 5]], r.gravity, rtol=0, atol=1e-6)
+
+
+def test_a_small_enough_step_keeps_the_given_ramp(example_1):
+    d = copy.deepcopy(example_1)
+    d.controls.integration_step = 0.001   # ms
+    d.controls.end_time = 0.01
+    d.controls.output_step = 0.001
+    m = pack(d)
+    knee = m.forces.joints[5, L.J_THRESHOLD]
+    assert knee == pytest.approx(math.radians(1.0))   # 204 in-lb on the legs' inertia: stable at 1 us
