@@ -116,6 +116,10 @@ def summary(result, deck_path) -> str:
     lines.append(f"{c.start_time:g} to {c.end_time:g} ms, integration step {c.integration_step:g} ms, "
                  f"output every {c.output_step:g} ms; solver time {result.wall_time * 1e3:.3f} ms")
     lines.append("status: " + ("completed" if result.completed else f"stopped: {result.message}"))
+    if result.deck.regions or result.deck.three_belt or result.deck.advanced_belt or result.deck.airbag:
+        lines.append("note: this version of mvma2d does not yet compute contact with the vehicle interior, "
+                     "belts or the airbag; the occupant moves under gravity and its own joints only, so "
+                     "results after its first contact are not those of the crash")
     lines.append("categories: " + ", ".join(f"{n} {categories.TITLES[n]}" for n in result.categories))
     if 1 in result.categories:
         from mvma2d.results.tables import crash_pulse
