@@ -536,12 +536,16 @@ def _point_motion(result, system, every_step, category, point, name) -> pd.DataF
     rel = frames.relative_position(run.vehicle, pos)
     rate = frames.relative_velocity(run.vehicle, pos, vel)
     along = frames.components_along_vehicle(run.vehicle, acc)
+    # acceleration editing (card 101 field 4, slide 12-7), as in category 1: each printed value
+    edit = result.deck.controls.acceleration_edit_minimum * result.gravity
+    resultant = tables.edit_accelerations(np.hypot(along[:, 0], along[:, 1]), edit)
+    along = tables.edit_accelerations(along, edit)
     return run.table(system, [
         (f"{name} x", "length", rel[:, 0]), (f"{name} z", "length", rel[:, 1]),
         (f"{name} x velocity", "velocity", rate[:, 0]), (f"{name} z velocity", "velocity", rate[:, 1]),
         (f"{name} x acceleration", "acceleration", along[:, 0]),
         (f"{name} z acceleration", "acceleration", along[:, 1]),
-        (f"{name} resultant acceleration", "acceleration", np.hypot(along[:, 0], along[:, 1])),
+        (f"{name} resultant acceleration", "acceleration", resultant),
     ])
 
 
@@ -553,7 +557,8 @@ def head_motion(result, system: str, every_step: bool = False) -> pd.DataFrame:
     vehicle sees them [velocity]; ``head x acceleration``, ``head z
     acceleration``: its inertial acceleration (gravity not removed: free
     fall reads 1 g along z) resolved along the vehicle axes, and ``head
-    resultant acceleration``, its magnitude [g; m/s^2 in 'si'].
+    resultant acceleration``, its magnitude [g; m/s^2 in 'si']; values below the
+    acceleration edit minimum (card 101 field 4) print as zero, as in category 1.
     """
     return _point_motion(result, system, every_step, 46, cl.CM_HEAD, "head")
 

@@ -58,7 +58,7 @@ def display_system(deck, requested) -> str:
     return req
 
 
-def _edit(values: np.ndarray, minimum_si: float) -> np.ndarray:
+def edit_accelerations(values: np.ndarray, minimum_si: float) -> np.ndarray:
     """Acceleration editing (slide 12-7): magnitudes below the minimum print as zero."""
     out = values.copy()
     if minimum_si > 0:
@@ -91,10 +91,10 @@ def vehicle_response(result, system: str, every_step: bool = False) -> pd.DataFr
         "time [ms]": time_ms(seconds),
         f"horizontal displacement [{lu}]": v[:, cv.X] / length,
         f"horizontal velocity [{su}]": v[:, cv.VX] / speed,
-        f"horizontal acceleration [{au}]": _edit(v[:, cv.AX], edit) / acc,
+        f"horizontal acceleration [{au}]": edit_accelerations(v[:, cv.AX], edit) / acc,
         f"vertical displacement [{lu}]": v[:, cv.Z] / length,
         f"vertical velocity [{vsu}]": v[:, cv.VZ] / vspeed,
-        f"vertical acceleration [{au}]": _edit(v[:, cv.AZ], edit) / acc,
+        f"vertical acceleration [{au}]": edit_accelerations(v[:, cv.AZ], edit) / acc,
         f"pitch angle [{angu}]": v[:, cv.THETA] / angle,
         "pitch velocity [rad/s]": v[:, cv.OMEGA],
         "pitch acceleration [rad/s^2]": v[:, cv.ALPHA],

@@ -339,3 +339,15 @@ def test_tables_are_at_output_steps_only(still, category):
         still.table(category, every_step=True)
     t = still.table(category)
     assert len(t) == len(still.histories["q"]) and np.isfinite(t.to_numpy()).all()
+
+
+def test_acceleration_editing_applies_to_head_chest_and_hip():
+    """Card 101 field 4 edits categories 46-48 as it edits category 1 (slide 12-7)."""
+    import copy
+
+    deck = mvma2d.load_deck(DECKS / "tutorial_example_1.dat")
+    d = copy.deepcopy(deck)
+    d.controls.acceleration_edit_minimum = 0.5   # g: free fall's 0 g along x prints 0, 1 g along z stays
+    t = mvma2d.simulate(d).table(46)
+    assert (t["head x acceleration [g]"] == 0.0).all()
+    assert t["head z acceleration [g]"].to_numpy() == pytest.approx(1.0, abs=1e-9)
