@@ -19,7 +19,7 @@ Orders used throughout (the tutorial's):
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field, fields
+from dataclasses import dataclass, field
 
 BODY_NAMES = (
     "head", "upper_torso", "middle_torso", "lower_torso",
@@ -551,11 +551,3 @@ class Deck:
     head_force: HeadForce | None = q(None, "none", "cards 605, 606")
     output: OutputControls = qlist(OutputControls, "none", "cards 1001-1502")
     reserved: dict[str, float] = qlist(dict, "none", "non-zero values of fields the tutorial shows but does not explain, by 'card.field' (named cards: 'card:name.field')")
-
-
-def field_kind(cls, name: str) -> str:
-    """Quantity kind of a dataclass field (see :mod:`mvma2d.deck.units`)."""
-    for f in fields(cls):
-        if f.name == name:
-            return f.metadata.get("kind", "none")
-    raise KeyError(f"{cls.__name__} has no field {name!r}")

@@ -74,13 +74,6 @@ KINDS: dict[str, tuple[str, str, float, float]] = {
     "ratio_curve": ("in, ratio", "cm, ratio", 1.0, 1.0),
 }
 
-#: Quantity kinds whose SI factor depends on where they are used; pack.py
-#: resolves them (muscles act on angles or on lengths, belts on strain or
-#: deflection).
-CONTEXT_KINDS = {
-    "muscle_stiffness", "muscle_gain", "muscle_damping", "muscle_activity",
-    "loading_curve", "ratio_curve", "g_ratio",
-}
 
 
 def label(kind: str, system: int) -> str:

@@ -31,7 +31,6 @@ _FAMILY_CARDS = {
     "webbing": (704, 705, 706, 707, 708, 709),
 }
 _CARD_FAMILY = {n: fam for fam, ns in _FAMILY_CARDS.items() for n in ns}
-_ROLE_OFFSET = {"g_ratio": 2, "r_ratio": 3, "static": 4, "spike": 5}
 _OPTIONAL_TARGETS = {
     "three_belt": m.ThreeBeltSystem, "advanced_belt": m.AdvancedBeltSystem, "airbag": m.Airbag,
     "steering": m.SteeringColumn, "head_force": m.HeadForce,
