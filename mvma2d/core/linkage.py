@@ -215,6 +215,30 @@ def _add_axis(p, a, a_rate, a_col, kind, c, s, qd, pos, jac, gam):
         jac[p, 1, a_col] -= c
 
 
+#: Points 0 to N_MASS_POINTS - 1 carry mass: the eight centres of mass and the two neck joints.
+N_MASS_POINTS = 10
+
+
+@jit
+def point_mass(params, p):
+    """Mass at point ``p`` [kg]: a body mass at its centre, the neck mass split between joints 1 and 2."""
+    if p < 8:
+        return params[P_MASS + p]
+    f = params[P_NECK_UPPER_FRACTION]
+    if p == J_UPPER_NECK:
+        return f * params[P_NECK_MASS]
+    if p == J_LOWER_NECK:
+        return (1.0 - f) * params[P_NECK_MASS]
+    return 0.0
+
+
+@jit
+def point_masses(params, masses):
+    """Fill ``masses`` (17,) with the mass at every point [kg] (zero where none)."""
+    for p in range(NP):
+        masses[p] = point_mass(params, p)
+
+
 @jit
 def assemble(params, jac, gam, qd, M, h):
     """Mass matrix and velocity-product terms from the point Jacobians.
@@ -223,16 +247,8 @@ def assemble(params, jac, gam, qd, M, h):
     """
     M[:] = 0.0
     h[:] = 0.0
-    f = params[P_NECK_UPPER_FRACTION]
-    for p in range(NP):
-        if p < 8:
-            mass = params[P_MASS + p]
-        elif p == J_UPPER_NECK:
-            mass = f * params[P_NECK_MASS]
-        elif p == J_LOWER_NECK:
-            mass = (1.0 - f) * params[P_NECK_MASS]
-        else:
-            continue
+    for p in range(N_MASS_POINTS):
+        mass = point_mass(params, p)
         if mass == 0.0:
             continue
         n = N_COLUMNS[p]
@@ -268,14 +284,8 @@ def add_gravity(params, jac, Q, overwrite=False):
     if overwrite:
         Q[:] = 0.0
     g = params[P_GRAVITY]
-    f = params[P_NECK_UPPER_FRACTION]
-    for p in range(10):
-        if p < 8:
-            mass = params[P_MASS + p]
-        elif p == J_UPPER_NECK:
-            mass = f * params[P_NECK_MASS]
-        else:
-            mass = (1.0 - f) * params[P_NECK_MASS]
+    for p in range(N_MASS_POINTS):
+        mass = point_mass(params, p)
         if mass == 0.0:
             continue
         for k in range(NQ):

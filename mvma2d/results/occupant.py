@@ -335,10 +335,10 @@ def body_kinetic_energies(result, system: str, every_step: bool = False) -> pd.D
     mass = p[L.P_MASS:L.P_MASS + L.NB]
     inertia = p[L.P_INERTIA:L.P_INERTIA + L.NB]
     bodies = 0.5 * mass * np.sum(vel[:, :L.NB] ** 2, axis=-1) + 0.5 * inertia * run.qd[:, L.TH1:L.TH8 + 1] ** 2
-    upper = p[L.P_NECK_UPPER_FRACTION] * p[L.P_NECK_MASS]
-    lower = p[L.P_NECK_MASS] - upper
-    neck = 0.5 * (upper * np.sum(vel[:, cl.J_UPPER_NECK] ** 2, axis=-1)
-                  + lower * np.sum(vel[:, cl.J_LOWER_NECK] ** 2, axis=-1))
+    masses = np.zeros(cl.NP)
+    cl.point_masses(p, masses)
+    neck_points = [cl.J_UPPER_NECK, cl.J_LOWER_NECK]
+    neck = 0.5 * np.sum(masses[neck_points] * np.sum(vel[:, neck_points] ** 2, axis=-1), axis=-1)
     columns = _each(BODIES, "kinetic energy", "energy", bodies)
     columns += [("neck kinetic energy", "energy", neck),
                 ("total kinetic energy", "energy", bodies.sum(axis=1) + neck)]

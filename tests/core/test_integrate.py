@@ -76,10 +76,7 @@ def energy(m, q, qd):
     psi = np.empty(L.NJ)
     psid = np.empty(L.NJ)
     masses = np.zeros(cl.NP)
-    masses[:8] = m.linkage[L.P_MASS:L.P_MASS + 8]
-    fr = m.linkage[L.P_NECK_UPPER_FRACTION]
-    masses[cl.J_UPPER_NECK] = fr * m.linkage[L.P_NECK_MASS]
-    masses[cl.J_LOWER_NECK] = (1 - fr) * m.linkage[L.P_NECK_MASS]
+    cl.point_masses(m.linkage, masses)
     for k in range(len(q)):
         cl.mass_matrix(m.linkage, q[k], qd[k], M, h)
         cl.kinematics(m.linkage, q[k], qd[k], pos, jac, gam)
@@ -104,10 +101,7 @@ def momentum(m, q, qd):
     jac = np.empty((cl.NP, 2, L.NQ))
     gam = np.empty((cl.NP, 2))
     masses = np.zeros(cl.NP)
-    masses[:8] = m.linkage[L.P_MASS:L.P_MASS + 8]
-    fr = m.linkage[L.P_NECK_UPPER_FRACTION]
-    masses[cl.J_UPPER_NECK] = fr * m.linkage[L.P_NECK_MASS]
-    masses[cl.J_LOWER_NECK] = (1 - fr) * m.linkage[L.P_NECK_MASS]
+    cl.point_masses(m.linkage, masses)
     inertia = m.linkage[L.P_INERTIA:L.P_INERTIA + 8]
     lin = np.empty((len(q), 2))
     ang = np.empty(len(q))

@@ -29,10 +29,7 @@ def momentum(result):
     pos, vel, acc = (np.empty((len(q), cl.NP, 2)) for _ in range(3))
     cl.point_motion(m.linkage, q, qd, qdd, pos, vel, acc)
     masses = np.zeros(cl.NP)
-    masses[:8] = m.linkage[L.P_MASS:L.P_MASS + 8]
-    f = m.linkage[L.P_NECK_UPPER_FRACTION]
-    masses[cl.J_UPPER_NECK] = f * m.linkage[L.P_NECK_MASS]
-    masses[cl.J_LOWER_NECK] = (1 - f) * m.linkage[L.P_NECK_MASS]
+    cl.point_masses(m.linkage, masses)
     return np.einsum("p,npc->nc", masses, vel), masses.sum()
 
 
