@@ -54,6 +54,9 @@ def prepare_folder(folder: Path, names: list[str], force: bool) -> None:
 
 
 def cmd_run(args) -> int:
+    import matplotlib
+
+    matplotlib.use("Agg")  # files only: no display needed, none opened
     import mvma2d
     from mvma2d.plot.histories import plot_category
     from mvma2d.results import categories

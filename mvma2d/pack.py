@@ -11,11 +11,12 @@ from dataclasses import dataclass
 import numpy as np
 
 from mvma2d.core import layout as L
+from mvma2d.core import linkage as cl
+from mvma2d.core import vehicle as cv
 from mvma2d.deck import units
-from mvma2d.deck.model import Deck, Table
+from mvma2d.deck.model import MUSCLE_SITES, Deck, Muscle, Table
 
 STANDARD_GRAVITY = {units.ENGLISH: 32.174, units.METRIC: 9.80665}  # ft/s^2, m/s^2 (slide 12-7)
-FRAME_INERTIAL, FRAME_VEHICLE = 0, 1  # core.vehicle's frame flag
 
 
 @dataclass
@@ -102,7 +103,7 @@ def vehicle_arrays(deck: Deck) -> VehicleArrays:
     speed = units.to_si("vehicle_velocity", system)
     return VehicleArrays(
         xt, xa, zt, za, pt, pa,
-        FRAME_INERTIAL if v.frame == 1 else FRAME_VEHICLE,
+        cv.FRAME_INERTIAL if v.frame == 1 else cv.FRAME_VEHICLE,
         v.accelerometer_x * length, v.accelerometer_z * length,
         v.x0 * length, v.vx0 * speed, v.z0 * length, v.vz0 * speed,
         math.radians(v.pitch0), v.pitch_rate0 * units.to_si("angular_velocity_rad", system),
@@ -162,9 +163,6 @@ def _tables(tables, value_factors):
 
 def force_model(deck: Deck, q0: np.ndarray) -> ForceModel:
     """The occupant's internal and applied force elements in SI."""
-    from mvma2d.core import linkage as cl
-    from mvma2d.deck.model import MUSCLE_SITES, Muscle
-
     system = deck.controls.units
     si = units.to_si
     joints = np.zeros((L.N_JOINT_ROWS, L.N_JOINT))
@@ -232,8 +230,6 @@ def stable_friction_thresholds(linkage: np.ndarray, joints: np.ndarray, q0: np.n
     ``F dt / (FRICTION_RAMP_LIMIT I)``, whichever is larger, for the eight
     joint rows and the two neck extension rows.
     """
-    from mvma2d.core import linkage as cl
-
     M = np.empty((L.NQ, L.NQ))
     h = np.empty(L.NQ)
     cl.mass_matrix(linkage, q0, np.zeros(L.NQ), M, h)

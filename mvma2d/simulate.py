@@ -2,7 +2,9 @@
 
 from __future__ import annotations
 
+import math
 import time as _time
+import warnings
 from collections.abc import Callable
 
 import numpy as np
@@ -10,9 +12,9 @@ import numpy as np
 from mvma2d.core import integrate as ci
 from mvma2d.core import layout as L
 from mvma2d.core import vehicle as cv
-from mvma2d.deck.model import Deck
+from mvma2d.deck.model import JOINT_NAMES, Deck
 from mvma2d.deck.validate import validate
-from mvma2d.errors import DeckError, SimulationError
+from mvma2d.errors import DeckError, DeckWarning, SimulationError
 from mvma2d.pack import Model, pack
 from mvma2d.results.result import Result
 
@@ -57,12 +59,6 @@ def vehicle_history(model: Model, times: np.ndarray) -> np.ndarray:
 
 def _warn_widened_friction(deck: Deck, model: Model) -> None:
     """Say, in one warning, where the deck's friction ramps were too steep for its integration step."""
-    import math
-    import warnings
-
-    from mvma2d.deck.model import JOINT_NAMES
-    from mvma2d.errors import DeckWarning
-
     used = model.forces.joints[:, L.J_THRESHOLD]
     widened = []
     for row in range(L.N_JOINT_ROWS):

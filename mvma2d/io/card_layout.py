@@ -17,6 +17,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
+from mvma2d.deck import units
+
 # field types
 NUMBER = "number"      # one 8-column field, F, E or D format
 INTEGER = "integer"    # one field, a number with no fraction (switches, counts)
@@ -589,8 +591,6 @@ def is_output_card(number: int) -> bool:
 
 def cards_markdown() -> str:
     """decks/CARDS.md: every card, field by field, with units and how sure we are."""
-    from mvma2d.deck import units
-
     out = [
         "# MVMA 2-D card reference (mvma2d)",
         "",

@@ -4,13 +4,10 @@ from __future__ import annotations
 
 import math
 
-import matplotlib
+import matplotlib.pyplot as plt
 
-matplotlib.use("Agg", force=False)
-import matplotlib.pyplot as plt  # noqa: E402
-
-from mvma2d.results import categories  # noqa: E402
-from mvma2d.results.result import title_lines  # noqa: E402
+from mvma2d.results import categories
+from mvma2d.results.result import title_lines
 
 
 def plot_category(result, category, *, columns=None, units=None, every_step=False, ncols=3, figsize=None):

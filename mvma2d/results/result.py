@@ -11,6 +11,7 @@ import pandas as pd
 
 from mvma2d.deck.model import Deck
 from mvma2d.errors import DeckError
+from mvma2d.io.text import read_toml, write_toml
 from mvma2d.results import categories
 from mvma2d.results.tables import BUILDERS, display_system
 
@@ -119,8 +120,6 @@ class Result:
 
     def save(self, path) -> Path:
         """Save to a ``.npz`` file that :func:`load_result` reads back."""
-        from mvma2d.io.text import write_toml
-
         path = Path(path)
         meta = dict(self.meta, format=FORMAT_VERSION, completed=self.completed, message=self.message,
                     wall_time=self.wall_time, gravity=self.gravity)
@@ -139,8 +138,6 @@ def title_lines(deck: Deck) -> list[str]:
 
 def load_result(path) -> Result:
     """Read a Result written by :meth:`Result.save`."""
-    from mvma2d.io.text import read_toml
-
     path = Path(path)
     with np.load(path, allow_pickle=False) as data:
         meta = json.loads(str(data["meta"]))
