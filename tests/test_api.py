@@ -84,9 +84,13 @@ def test_table_by_number_or_name_with_units_in_columns(result):
     assert metric["horizontal velocity [km/h]"].iloc[0] == pytest.approx(44 * 0.3048 * 3.6)
 
 
-def test_categories_not_computed_say_so(result):
-    with pytest.raises(KeyError, match="category 40 .Femur and Tibia Accelerations and Loads.*is not computed"):
-        result.table(40)
+def test_categories_with_nothing_to_show_say_why(result):
+    assert result.deck.airbag is None and result.deck.steering is None
+    with pytest.raises(KeyError, match=r"category 18 \(Airbag Variables\): the deck has no airbag"):
+        result.table(18)
+    assert result.unavailable(35) == "the deck has no steering column (card 801)"
+    assert result.unavailable(45).startswith("printer plots are text")
+    assert result.unavailable(1) is None
     with pytest.raises(KeyError, match="no output category 51"):
         result.table(51)
 
@@ -98,7 +102,7 @@ def test_category_switched_off_on_cards_107_111(deck):
     d.not_recorded = [1, 10]
     r = mvma2d.simulate(d)
     assert 1 not in r.categories and 10 not in r.categories and 13 in r.categories
-    with pytest.raises(KeyError, match="was not recorded"):
+    with pytest.raises(KeyError, match="not recorded: its switch on cards 107-111 is 1"):
         r.table(1)
 
 

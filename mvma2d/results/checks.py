@@ -16,18 +16,19 @@ from mvma2d.results.accelerations import (
     filtered_severity_indices,
     unfiltered_severity_indices,
 )
-from mvma2d.results.occupant import JOINTS, _Run
+from mvma2d.results.legs import femur_axial_load
+from mvma2d.results.occupant import JOINTS, _Run, ellipse_sides
 
 #: Figure 12-9, the eighteen standard indicators
 INDICATORS = (
     "head frontal acceleration (A-P) [g]", "head vertical acceleration (S-I) [g]",
     "head resultant acceleration [g]", "head angular acceleration [rad/s^2]", "head injury criterion (HIC)",
-    "face load on a deformable head ellipse", "chest deflection of a deforming chest ellipse",
-    "chest load on a deforming chest ellipse", "chest frontal acceleration (A-P) [g]",
+    "face load on a deformable head ellipse [force]", "chest deflection of a deforming chest ellipse [length]",
+    "chest load on a deforming chest ellipse [force]", "chest frontal acceleration (A-P) [g]",
     "chest vertical acceleration (S-I) [g]", "chest resultant acceleration, 3 ms average [g]",
     "chest frontal severity index (A-P)", "chest vertical severity index (S-I)", "chest resultant severity index",
     "pelvic horizontal acceleration [g]", "pelvic vertical acceleration [g]", "pelvic resultant acceleration [g]",
-    "femur load at the sensor",
+    "femur axial load at the sensor [force]",
 )
 
 
@@ -68,9 +69,13 @@ def standard_indicator_tests(result, system: str, every_step: bool = False) -> p
     One row per indicator with a test value (cards 1101-1102; 0 untested),
     from the filtered signal where cards 1103-1104 ask for it: the peak and
     its time, whether the test value was exceeded, and the intervals of
-    exceedance (``start-end`` ms) for the time histories. Indicators 6-8 and
-    18 (face and chest loads of deforming ellipses, femur load) are listed as
-    not computed in this version.
+    exceedance (``start-end`` ms) for the time histories. Indicators 6-8 read
+    the ellipses that have a material (the deformable ones) on the head and
+    the upper torso: the magnitude of their summed contact force and the
+    largest ellipse share of deflection among their interactions; indicator 18
+    is the femur axial load of category 40 (its magnitude), which needs card
+    1003. Loads and deflections are never filtered; they and their test
+    values are in the deck's units (lb or N, in or cm), accelerations in g.
     """
     run = _Run(result, 42, every_step)
     out = result.deck.output
@@ -87,9 +92,8 @@ def standard_indicator_tests(result, system: str, every_step: bool = False) -> p
                 .set_index("measure")["value"])
         row = {"indicator": k + 1, "quantity": name, "filtered": filtered, "test value": test}
         t, x, scalar = _indicator(result, run, k, *measures[filtered])
-        if x is None:
-            row.update({"peak": np.nan, "time of peak [ms]": np.nan, "exceeded": None,
-                        "intervals [ms]": "not computed in this version"})
+        if t is None and isinstance(x, str):
+            row.update({"peak": np.nan, "time of peak [ms]": np.nan, "exceeded": None, "intervals [ms]": x})
         elif scalar:
             row.update({"peak": x, "time of peak [ms]": np.nan, "exceeded": bool(x > test), "intervals [ms]": ""})
         else:
@@ -102,7 +106,8 @@ def standard_indicator_tests(result, system: str, every_step: bool = False) -> p
 
 
 def _indicator(result, run, k, acc, severity):
-    """(t, values, is_scalar) of indicator k (0-based), values None when not computed."""
+    """(t, values, is_scalar) of indicator k (0-based) in SI (g for accelerations); t None and
+    values a reason when it cannot be computed for this deck."""
     g = result.gravity
     t = result.step_time
     series = {0: ("head", 0), 1: ("head", 1), 2: ("head", 2), 8: ("chest", 0), 9: ("chest", 1),
@@ -112,11 +117,40 @@ def _indicator(result, run, k, acc, severity):
         return t, acc[site][:, c] / g, False
     if k == 3:   # head angular acceleration, at the output steps (qdd is recorded there)
         return result.time[:run.n], run.qdd[:, L.TH1], False
+    if k in (5, 6, 7):
+        force, deflection = _deformable_ellipse(result, run, L.HEAD if k == 5 else L.UPPER_TORSO)
+        if force is None:
+            return None, "the deck has no deformable ellipse on the " + ("head" if k == 5 else "upper torso"), False
+        kind, x = ("length", deflection) if k == 6 else ("force", force)
+        return result.time[:run.n], x / units.to_si(kind, result.deck.controls.units), False
+    if k == 17:
+        if 40 not in result.categories:
+            return None, "needs the femur sensor of card 1003", False
+        t, axial = femur_axial_load(result)
+        return t, axial / units.to_si("force", result.deck.controls.units), False
     scalars = {4: "head HIC", 10: "chest 3 ms average [g]", 11: "chest frontal (A-P) severity index",
                12: "chest vertical (S-I) severity index", 13: "chest resultant severity index"}
     if k in scalars:
         return None, float(severity[scalars[k]]), True
-    return None, None, False
+    return None, "not computed in this version", False
+
+
+def _deformable_ellipse(result, run, body):
+    """Summed contact force magnitude [N] and largest deflection share [m] of ``body``'s ellipses
+    that have a material, at output steps; (None, None) when it has none."""
+    c = run.model.contacts
+    names = list(result.deck.ellipses)
+    chosen = {k for k, name in enumerate(names)
+              if int(c.ellipses[k, L.CE_BODY]) == body and result.deck.ellipses[name].material}
+    if not chosen:
+        return None, None
+    out = run.result.histories["contacts"][:run.n]
+    force, deflection = np.zeros((run.n, 2)), np.zeros(run.n)
+    for k, e, sign, share in ellipse_sides(c):
+        if e in chosen:
+            force += sign * np.nan_to_num(out[:, k, [L.CO_FX, L.CO_FZ]])
+            deflection = np.maximum(deflection, np.nan_to_num(out[:, k, share]))
+    return np.hypot(force[:, 0], force[:, 1]), deflection
 
 
 def _variable(result, system, category, column):

@@ -410,19 +410,30 @@ def _head_applied_force(run: _Run) -> np.ndarray:
     return out
 
 
+def ellipse_sides(contacts):
+    """Each ellipse's side of every interaction: (output column, ellipse, sign, share column).
+
+    An ellipse-line interaction has one side; an ellipse-ellipse interaction
+    two, the second ellipse taking the opposite force and the second share.
+    """
+    n = contacts.pairs.shape[0]
+    for k, (e, _) in enumerate(contacts.pairs):
+        yield k, int(e), 1.0, L.CO_FIRST
+    for j, (e1, e2) in enumerate(contacts.body_pairs):
+        yield n + j, int(e1), 1.0, L.CO_FIRST
+        yield n + j, int(e2), -1.0, L.CO_SECOND
+
+
 def contact_forces_on(run: _Run, body: int) -> np.ndarray:
     """Sum of the contact forces on ``body`` at each output row (n, 2), inertial [N]."""
     c = run.model.contacts
     out = run.result.histories["contacts"][:run.n]
-    total = np.zeros((run.n, 2))
     bodies = c.ellipses[:, L.CE_BODY].astype(int)
-    n = c.pairs.shape[0]
     force = np.nan_to_num(out[..., [L.CO_FX, L.CO_FZ]])
-    for k, (e, _) in enumerate(c.pairs):
+    total = np.zeros((run.n, 2))
+    for k, e, sign, _ in ellipse_sides(c):
         if bodies[e] == body:
-            total += force[:, k]
-    for j, (e1, e2) in enumerate(c.body_pairs):  # the second ellipse takes the opposite force
-        total += force[:, n + j] * (int(bodies[e1] == body) - int(bodies[e2] == body))
+            total += sign * force[:, k]
     return total
 
 

@@ -74,19 +74,39 @@ class Result:
     @property
     def categories(self) -> list[int]:
         """Categories this result can tabulate (recorded and computed)."""
-        off = set(self.deck.not_recorded)
-        o = self.deck.output
-        if not (o.cutoff_frequency > 0 and o.termination_frequency > 0 and o.filter_weights > 0):
-            off |= {7, 9}  # the filtered categories need card 1004
-        if not o.angle_tests:
-            off.add(41)        # cards 1200-1202 ask for the joint angle tests
-        if not o.standard_tests or not any(o.test_values):
-            off.add(42)        # cards 1100-1104 ask for the standard indicator tests
-        if not o.type_a:
-            off.add(43)
-        if not o.type_b:
-            off.add(44)
-        return [c for c in sorted(BUILDERS) if c not in off]
+        return [c for c in sorted(BUILDERS) if self.unavailable(c) is None]
+
+    def unavailable(self, category) -> str | None:
+        """Why a category has nothing to show for this result, or None when it has a table."""
+        n = categories.lookup(category)
+        deck, o = self.deck, self.deck.output
+        if n in deck.not_recorded:
+            return "not recorded: its switch on cards 107-111 is 1"
+        if n in (18, 19, 20):
+            return ("the deck has no airbag (cards 901-909)" if deck.airbag is None else
+                    "mvma2d does not simulate the airbag (Module 10) yet; the run had none")
+        if n in (33, 34, 35, 36):
+            return ("the deck has no steering column (card 801)" if deck.steering is None else
+                    "mvma2d does not simulate the steering column yet; the run had none")
+        if n == 45:
+            return "printer plots are text, not a table: mvma2d.plot.printer_plot.printer_plot_text"
+        reasons = {
+            7: not (o.cutoff_frequency > 0 and o.termination_frequency > 0 and o.filter_weights > 0),
+            9: not (o.cutoff_frequency > 0 and o.termination_frequency > 0 and o.filter_weights > 0),
+            40: not (o.femur_sensor_position > 0 or o.femur_sensor_mass > 0),
+            41: not o.angle_tests, 42: not o.standard_tests or not any(o.test_values),
+            43: not o.type_a, 44: not o.type_b,
+        }
+        if reasons.get(n):
+            return {7: "needs the Martin-Graham filter settings of card 1004",
+                    9: "needs the Martin-Graham filter settings of card 1004",
+                    40: "needs the femur sensor position and mass of card 1003",
+                    41: "card 1200 does not ask for the joint angle tests",
+                    42: "cards 1100-1102 ask for no standard indicator test",
+                    43: "no Type A comparison (card 1300)", 44: "no Type B comparison (card 1401)"}[n]
+        if n not in BUILDERS:
+            return "not computed by this version of mvma2d"
+        return None
 
     def table(self, category, *, units: str | None = None, every_step: bool = False) -> pd.DataFrame:
         """One output category as a DataFrame.
@@ -102,12 +122,9 @@ class Result:
             the categories recorded that finely (category 1).
         """
         n = categories.lookup(category)
-        if n in self.deck.not_recorded:
-            raise KeyError(f"category {n} ({categories.TITLES[n]}) was not recorded: its switch on cards "
-                           "107-111 is 1")
-        if n not in BUILDERS:
-            raise KeyError(f"category {n} ({categories.TITLES[n]}) is not computed by this version of "
-                           f"mvma2d; available: {self.categories}")
+        reason = self.unavailable(n)
+        if reason is not None:
+            raise KeyError(f"category {n} ({categories.TITLES[n]}): {reason}")
         return BUILDERS[n](self, display_system(self.deck, units), every_step)
 
     def to_csv(self, folder, *, units: str | None = None) -> list[Path]:

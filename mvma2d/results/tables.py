@@ -102,7 +102,7 @@ def vehicle_response(result, system: str, every_step: bool = False) -> pd.DataFr
     return pd.DataFrame(cols)
 
 
-from mvma2d.results import accelerations, checks, input_summary, interior  # noqa: E402  (they build on the helpers above)
+from mvma2d.results import accelerations, checks, input_summary, interior, legs  # noqa: E402  (they build on the helpers above)
 
 #: category -> builder(result, system, every_step) -> DataFrame
 BUILDERS = {
@@ -139,6 +139,7 @@ BUILDERS = {
     37: neck_and_shoulder_forces,
     38: muscle_tension_forces,
     39: muscle_energies,
+    40: legs.femur_and_tibia_loads,
     46: head_motion,
     47: chest_motion,
     48: hip_motion,

@@ -58,7 +58,7 @@ def test_severity_indices_of_one_g_for_200_ms(free_fall):
 def test_filtered_accelerations_keep_a_steady_signal_and_need_card_1004(free_fall):
     import copy
 
-    with pytest.raises(ValueError, match="card 1004"):
+    with pytest.raises(KeyError, match="needs the Martin-Graham filter settings of card 1004"):
         free_fall.table(7)
     r = copy.copy(free_fall)
     r.deck = copy.deepcopy(free_fall.deck)
@@ -112,7 +112,7 @@ def test_categories_41_and_42_test_a_free_fall_against_chosen_values(free_fall):
     assert t42.loc[3, "exceeded"] and t42.loc[3, "intervals [ms]"] == "0-200"
     assert t42.loc[3, "peak"] == pytest.approx(1.0)
     assert t42.loc[5, "exceeded"] and t42.loc[5, "peak"] == pytest.approx(0.2)
-    assert t42.loc[6, "intervals [ms]"] == "not computed in this version"
+    assert t42.loc[6, "intervals [ms]"] == "the deck has no deformable ellipse on the head"
     assert 41 in r.categories and 42 in r.categories
 
 
