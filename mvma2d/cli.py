@@ -97,7 +97,8 @@ def write_outputs(result, out: Path, force: bool, source) -> int:
     csv_names = [f"{categories.slug(n)}.csv" for n in result.categories]
     drawn = [n for n in FIGURE_CATEGORIES if n in result.categories]
     fig_names = [f"{categories.slug(n)}.png" for n in drawn]
-    names = csv_names + fig_names + ["stick_figures.png", "45_printer_plots.txt", "summary.txt", "result.npz"]
+    names = csv_names + fig_names + ["stick_figures.png", "45_printer_plots.txt", "printout.txt", "summary.txt",
+                                     "result.npz"]
     try:
         prepare_folder(out, names, force)
     except FileExistsError as exc:
@@ -114,6 +115,9 @@ def write_outputs(result, out: Path, force: bool, source) -> int:
     from mvma2d.plot.printer_plot import printer_plot_text
 
     (out / "45_printer_plots.txt").write_text(printer_plot_text(result), encoding="utf-8")
+    from mvma2d.printout import printout
+
+    (out / "printout.txt").write_text(printout(result), encoding="utf-8")
     result.save(out / "result.npz")
     (out / "summary.txt").write_text(summary(result, source), encoding="utf-8")
     import matplotlib.pyplot as plt
@@ -200,6 +204,12 @@ def summary(result, deck_path) -> str:
                      f"head SI {t.loc['head severity index', 'value']:.0f}, chest SI "
                      f"{t.loc['chest resultant severity index', 'value']:.0f}, chest 3 ms "
                      f"{t.loc['chest 3 ms clip [g]', 'value']:.1f} g")
+    if 40 in result.categories:
+        t = result.table(40)
+        load = next(c for c in t.columns if c.startswith("femur axial load"))
+        k = int(t[load].to_numpy().argmax())
+        lines.append(f"femur load (category 40, both legs, at the card 1003 sensor): peak axial compression "
+                     f"{t[load].iloc[k]:.0f} {load.split('[')[1].rstrip(']')} at {t['time [ms]'].iloc[k]:g} ms")
     if 1 in result.categories:
         from mvma2d.results.tables import crash_pulse
 

@@ -1,0 +1,48 @@
+"""The printed output of a run: the categories of cards 1001-1002, in their order, as one text.
+
+The original's output processor printed the requested categories one after
+another under the deck's titles; ``printout`` does the same from a Result.
+A category asked for but with nothing to show (switched off on cards
+107-111, an airbag category without an airbag, a test nobody asked for)
+prints its title and the reason instead of a table. Category 45 is the
+printer plots of ``mvma2d.plot.printer_plot``.
+"""
+
+from __future__ import annotations
+
+from mvma2d.deck.model import DEFAULT_CATEGORY_ORDER
+from mvma2d.results import categories
+from mvma2d.results.result import Result, title_lines
+
+#: a line printer's width [characters]
+LINE_WIDTH = 132
+
+
+def print_order(result: Result) -> list[int]:
+    """Categories in printing order: cards 1001-1002 as given, else Figure 13-13's default order."""
+    return list(result.deck.output.categories) or list(DEFAULT_CATEGORY_ORDER)
+
+
+def category_text(result: Result, category: int, *, units: str | None = None) -> str:
+    """One category as printed: a heading, then its table, its printer plots, or why it has none."""
+    from mvma2d.plot.printer_plot import printer_plot_text
+
+    heading = "\n".join(title_lines(result.deck) + [f"CATEGORY {category}: {categories.TITLES[category]}".upper()])
+    if category == 45:
+        return heading + "\n\n" + printer_plot_text(result)
+    reason = result.unavailable(category)
+    if reason is not None:
+        return heading + f"\n\n  nothing to show: {reason}\n"
+    table = result.table(category, units=units)
+    if category == 0:   # one quantity a line, as Figure 13-16 lists them
+        width = int(table["quantity"].str.len().max())
+        body = "\n".join(f"{q:<{width}}  {f'{v} {u}'.strip():<24}  {m}".rstrip()
+                         for q, m, v, u in table[["quantity", "meaning", "value", "unit"]].itertuples(index=False))
+    else:
+        body = table.to_string(index=False, line_width=LINE_WIDTH, float_format=lambda x: f"{x:.6g}")
+    return heading + "\n\n" + body + "\n"
+
+
+def printout(result: Result, *, units: str | None = None) -> str:
+    """Every category of :func:`print_order`, each after a rule where the original began a page."""
+    return ("=" * LINE_WIDTH + "\n").join(category_text(result, n, units=units) for n in print_order(result))
