@@ -43,3 +43,43 @@ def test_sequence_has_one_panel_per_time(example_1):
     fig = frame_sequence(example_1, [0, 10, 20])
     assert sum(ax.get_visible() for ax in fig.axes) == 3
     assert [ax.get_title() for ax in fig.axes] == ["0 ms", "10 ms", "20 ms"]
+
+
+def test_contact_arrows_point_along_the_recorded_forces(example_1):
+    """One arrow per loaded contact at 20 ms, from the contact point, along the force in vehicle axes."""
+    import matplotlib.pyplot as plt
+
+    from mvma2d.plot.stick import _Frames
+
+    f = _Frames(example_1)
+    row = f.row(20.0)
+    arrows = f.arrows(row)
+    t4 = example_1.table(4)
+    loaded = t4[(t4["time [ms]"] == 20.0) & (t4.filter(like="normal force").iloc[:, 0] > 0)]
+    assert len(arrows) == len(loaded) > 0
+    # the seat carries the occupant: the summed contact force points up (negative z) and is
+    # about its weight at rest (Example 1 starts at 208 lb against 163.5 lb, README)
+    total = sum(force for _, force in arrows)
+    assert 100.0 < -total[1] < 400.0
+    fig, ax = plt.subplots()
+    draw_frame(ax, example_1, 20.0, force_scale=0.05)
+    assert len(ax.texts) == len(arrows)                 # annotations carry the arrows
+    start = np.array(ax.texts[0].xyann)
+    tip = np.array(ax.texts[0].xy)
+    np.testing.assert_allclose(tip - start, arrows[0][1] * 0.05)
+    plt.close(fig)
+
+
+def test_animation_has_a_frame_per_output_time_and_writes_html_and_gif(example_1, tmp_path):
+    from mvma2d.plot.stick import animate, animation_html, save_gif
+
+    anim = animate(example_1)
+    assert len(list(anim.new_frame_seq())) == len(example_1.time)
+    assert "<script" in anim.to_jshtml()
+    html = animation_html(example_1, [0, 10, 20])
+    assert html.count("data:image/png;base64") == 3
+    path = save_gif(example_1, tmp_path / "run.gif", [0, 10, 20], fps=5)
+    from PIL import Image
+
+    with Image.open(path) as gif:
+        assert gif.n_frames == 3

@@ -1,4 +1,12 @@
-"""Stick figures of the occupant with its contact ellipses and the vehicle interior, in vehicle axes."""
+"""Stick figures of the occupant with its contact ellipses, the vehicle interior and the contact
+forces, in vehicle axes: single frames, small multiples and animations.
+
+Lengths are in the deck's output length unit (in or cm), forces in its force
+unit (lb or N). A contact force is an arrow from the contact point in the
+direction of the force on the (first) ellipse's body, ``force_scale`` length
+units per force unit; by default the median of the run's contact
+forces draws 15 % of the frame's width.
+"""
 
 from __future__ import annotations
 
@@ -6,12 +14,15 @@ import math
 
 import matplotlib.pyplot as plt
 import numpy as np
+from matplotlib.animation import FuncAnimation, PillowWriter
 from matplotlib.patches import Ellipse
 
 from mvma2d.core import layout as L
 from mvma2d.core import linkage as cl
+from mvma2d.deck import units
 from mvma2d.pack import pack
-from mvma2d.plot.printer_plot import geometry
+from mvma2d.plot.printer_plot import Geometry, _length_unit, geometry
+from mvma2d.results import frames
 
 #: link lines as point pairs; the lower leg and arm end at twice their centre of mass
 _LINKS = [(cl.CM_HEAD, cl.J_UPPER_NECK), (cl.J_UPPER_NECK, cl.J_LOWER_NECK), (cl.J_LOWER_NECK, cl.J_UPPER_SPINE),
@@ -20,15 +31,22 @@ _LINKS = [(cl.CM_HEAD, cl.J_UPPER_NECK), (cl.J_UPPER_NECK, cl.J_LOWER_NECK), (cl
 _DISTAL = [(cl.J_KNEE, cl.CM_LOWER_LEG), (cl.J_ELBOW, cl.CM_LOWER_ARM)]
 
 
-def draw_frame(ax, result, time_ms: float, *, length_unit: float = 0.0254, label: str = "in"):
-    """Draw the occupant, its ellipses and the interior at the output time nearest ``time_ms``.
+def draw_posture(ax, geo: Geometry, *, arrows=(), force_scale: float = 0.0, label: str = "in",
+                 title: str | None = None, limits=None):
+    """Draw one posture: links, centres of mass, ellipses, interior segments and force arrows.
 
-    Vehicle coordinates, x forward to the right and z down (the axis is
-    inverted), in ``label`` units of ``length_unit`` metres.
+    Parameters
+    ----------
+    ax : matplotlib Axes
+    geo : Geometry
+        From :func:`mvma2d.plot.printer_plot.geometry` [display length units].
+    arrows : sequence of (point (2,), force (2,))
+        Contact points [length] and forces [force] in vehicle axes.
+    force_scale : float
+        Arrow length per unit force [length/force]; 0 draws no arrows.
+    limits : ((x0, x1), (z_top, z_bottom)) or None
+        Fixed axis limits (animations keep one frame); None fits the drawing.
     """
-    model = pack(result.deck)
-    row = int(np.argmin(np.abs(result.time * 1e3 - time_ms)))
-    geo = geometry(model, result.histories["q"][row], result.vehicle[row], float(result.time[row]), length_unit)
     rel = geo.points
     for a, b in _LINKS:
         ax.plot(*rel[[a, b]].T, "k-", lw=1.5)
@@ -41,25 +59,138 @@ def draw_frame(ax, result, time_ms: float, *, length_unit: float = 0.0254, label
                              color="tab:blue", lw=1))
     for _, ends in geo.segments:
         ax.plot(*ends.T, "-", color="tab:brown", lw=2)
+    if force_scale > 0:
+        for point, force in arrows:
+            ax.annotate("", xy=point + force * force_scale, xytext=point,
+                        arrowprops={"arrowstyle": "->", "color": "tab:red", "lw": 1.5})
     ax.set_aspect("equal")
+    if limits is not None:
+        ax.set_xlim(*limits[0])
+        ax.set_ylim(limits[1][1], limits[1][0])
     if not ax.yaxis_inverted():
         ax.invert_yaxis()
-    ax.set_title(f"{result.time[row] * 1e3:g} ms")
+    ax.set_title(f"{geo.time_ms:g} ms" if title is None else title)
     ax.set_xlabel(f"x [{label}]")
     ax.set_ylabel(f"z [{label}]")
     return ax
 
 
-def frame_sequence(result, times_ms, *, ncols=None, size=3.2):
-    """Small multiples of :func:`draw_frame` at the given output times; returns the Figure."""
+class _Frames:
+    """The geometry and contact arrows of a result's output rows, packed once."""
+
+    def __init__(self, result):
+        self.result = result
+        self.model = pack(result.deck)
+        self.metres, self.label, _ = _length_unit(result.deck)
+        system = result.deck.controls.output_units or result.deck.controls.units
+        self.newtons = units.to_si("force", system)
+        record = result.histories.get("contacts")
+        self.record = None if record is None or record.shape[1] == 0 else record
+
+    def row(self, time_ms: float) -> int:
+        return int(np.argmin(np.abs(self.result.time * 1e3 - time_ms)))
+
+    def geometry(self, row: int) -> Geometry:
+        r = self.result
+        return geometry(self.model, r.histories["q"][row], r.vehicle[row], float(r.time[row]), self.metres)
+
+    def arrows(self, row: int) -> list:
+        if self.record is None:
+            return []
+        vehicle = self.result.vehicle[row:row + 1]
+        out = self.record[row]
+        force = np.nan_to_num(out[:, [L.CO_FX, L.CO_FZ]])
+        keep = np.hypot(force[:, 0], force[:, 1]) > 0
+        points = frames.relative_position(vehicle, out[None, keep][..., [L.CO_X, L.CO_Z]])[0] / self.metres
+        along = frames.components_along_vehicle(vehicle, force[None, keep])[0] / self.newtons
+        return list(zip(points, along))
+
+    def typical_force(self) -> float:
+        """The median of the run's non-zero contact forces [force]: a few peaks must not
+        shrink every other arrow to nothing."""
+        if self.record is None:
+            return 0.0
+        f = np.nan_to_num(self.record[..., [L.CO_FX, L.CO_FZ]])
+        size = np.hypot(f[..., 0], f[..., 1])
+        size = size[size > 0]
+        return float(np.median(size)) / self.newtons if size.size else 0.0
+
+    def limits(self, rows, margin: float = 0.05):
+        pts = np.vstack([self.geometry(k).outline_points() for k in rows])
+        lo, hi = pts.min(axis=0), pts.max(axis=0)
+        pad = margin * (hi - lo).max()
+        return (lo[0] - pad, hi[0] + pad), (lo[1] - pad, hi[1] + pad)
+
+    def scale(self, force_scale, limits) -> float:
+        if force_scale is not None:
+            return float(force_scale)
+        typical = self.typical_force()
+        return 0.15 * (limits[0][1] - limits[0][0]) / typical if typical > 0 else 0.0
+
+
+def draw_frame(ax, result, time_ms: float, *, force_scale: float | None = None, limits=None):
+    """Draw the occupant, its ellipses, the interior and the contact forces at the output time
+    nearest ``time_ms`` [ms]; ``force_scale`` [length/force] as in :func:`draw_posture`, None for
+    the default, 0 for no arrows."""
+    f = _Frames(result)
+    row = f.row(time_ms)
+    scale = f.scale(force_scale, limits or f.limits([row]))
+    return draw_posture(ax, f.geometry(row), arrows=f.arrows(row), force_scale=scale, label=f.label,
+                        limits=limits)
+
+
+def frame_sequence(result, times_ms, *, ncols=None, size=3.2, force_scale: float | None = None):
+    """Small multiples of :func:`draw_frame` at the given output times [ms], on shared axes."""
     n = len(times_ms)
     ncols = ncols or n
     nrows = math.ceil(n / ncols)
     fig, axes = plt.subplots(nrows, ncols, figsize=(size * ncols, size * nrows), sharex=True, sharey=True,
                              squeeze=False)
-    for ax, t in zip(axes.flat, times_ms):
-        draw_frame(ax, result, t)
+    f = _Frames(result)
+    rows = [f.row(t) for t in times_ms]
+    limits = f.limits(rows)
+    scale = f.scale(force_scale, limits)
+    for ax, row in zip(axes.flat, rows):
+        draw_posture(ax, f.geometry(row), arrows=f.arrows(row), force_scale=scale, label=f.label, limits=limits)
     for ax in axes.flat[n:]:
         ax.set_visible(False)
     fig.tight_layout()
     return fig
+
+
+def animate(result, times_ms=None, *, interval: float = 100.0, size: float = 5.0,
+            force_scale: float | None = None) -> FuncAnimation:
+    """An animation of the run, one frame per output time (or per ``times_ms``), on fixed axes.
+
+    ``interval`` is the pause between frames [ms of wall time]. Show it in a
+    notebook with :func:`animation_html`, write it with :func:`save_gif`.
+    """
+    f = _Frames(result)
+    rows = list(range(len(result.time))) if times_ms is None else [f.row(t) for t in times_ms]
+    limits = f.limits(rows)
+    scale = f.scale(force_scale, limits)
+    width = limits[0][1] - limits[0][0]
+    height = limits[1][1] - limits[1][0]
+    fig, ax = plt.subplots(figsize=(size, size * height / width + 0.6))
+
+    def draw(k):
+        ax.cla()
+        row = rows[k]
+        draw_posture(ax, f.geometry(row), arrows=f.arrows(row), force_scale=scale, label=f.label, limits=limits)
+        return ()
+
+    anim = FuncAnimation(fig, draw, frames=len(rows), interval=interval, blit=False)
+    plt.close(fig)   # shown by the caller's HTML or file, not as a stray static figure
+    return anim
+
+
+def animation_html(result, times_ms=None, **kwargs) -> str:
+    """The animation as self-contained HTML with play controls (JavaScript; no ffmpeg needed)."""
+    return animate(result, times_ms, **kwargs).to_jshtml()
+
+
+def save_gif(result, path, times_ms=None, *, fps: float = 10.0, dpi: int = 80, **kwargs):
+    """Write the animation to a GIF file through Pillow; returns the path."""
+    anim = animate(result, times_ms, interval=1000.0 / fps, **kwargs)
+    anim.save(path, writer=PillowWriter(fps=fps), dpi=dpi)
+    return path
