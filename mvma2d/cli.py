@@ -86,11 +86,12 @@ def cmd_run(args) -> int:
             bar.close()
     if result is None:
         return 1
-    return write_outputs(result, out, args.force, args.deck)
+    return write_outputs(result, out, args.force, args.deck, args.gif)
 
 
-def write_outputs(result, out: Path, force: bool, source) -> int:
-    """Every output of a result into ``out``: CSV tables, figures, printer plots, summary, the result."""
+def write_outputs(result, out: Path, force: bool, source, gif: bool = False) -> int:
+    """Every output of a result into ``out``: CSV tables, figures, printer plots, printout, summary,
+    the result, and with ``gif`` an animation."""
     from mvma2d.plot.histories import plot_category
     from mvma2d.results import categories
 
@@ -98,7 +99,7 @@ def write_outputs(result, out: Path, force: bool, source) -> int:
     drawn = [n for n in FIGURE_CATEGORIES if n in result.categories]
     fig_names = [f"{categories.slug(n)}.png" for n in drawn]
     names = csv_names + fig_names + ["stick_figures.png", "45_printer_plots.txt", "printout.txt", "summary.txt",
-                                     "result.npz"]
+                                     "result.npz"] + ["animation.gif"] * gif
     try:
         prepare_folder(out, names, force)
     except FileExistsError as exc:
@@ -112,6 +113,10 @@ def write_outputs(result, out: Path, force: bool, source) -> int:
 
     times = result.time[np.linspace(0, len(result.time) - 1, 5).round().astype(int)] * 1e3
     frame_sequence(result, list(times)).savefig(out / "stick_figures.png", dpi=100)
+    if gif:
+        from mvma2d.plot.stick import save_gif
+
+        save_gif(result, out / "animation.gif")
     from mvma2d.plot.printer_plot import printer_plot_text
 
     (out / "45_printer_plots.txt").write_text(printer_plot_text(result), encoding="utf-8")
@@ -170,7 +175,7 @@ def cmd_report(args) -> int:
         result.deck = deck
         source = f"{args.result} with {path}"
     out = Path(args.out) if args.out else Path("results") / (Path(args.result).stem + "_report")
-    return write_outputs(result, out, args.force, source)
+    return write_outputs(result, out, args.force, source, args.gif)
 
 
 def summary(result, deck_path) -> str:
@@ -286,12 +291,14 @@ def main(argv=None) -> int:
     p.add_argument("deck")
     p.add_argument("--out", help="results folder (default results/<deck name>)")
     p.add_argument("--force", action="store_true", help="write into a folder that holds other files")
+    p.add_argument("--gif", action="store_true", help="also write animation.gif, a frame per output time")
     p.set_defaults(func=cmd_run)
     p = sub.add_parser("report", help="the output step again from a saved result.npz, without simulating")
     p.add_argument("result", help="a result.npz written by run")
     p.add_argument("--output-deck", help="cards 1000-1600 to use instead of the result's own")
     p.add_argument("--out", help="folder (default results/<result name>_report)")
     p.add_argument("--force", action="store_true", help="write into a folder that holds other files")
+    p.add_argument("--gif", action="store_true", help="also write animation.gif, a frame per output time")
     p.set_defaults(func=cmd_report)
     p = sub.add_parser("check", help="list every error and warning in a deck")
     p.add_argument("deck")

@@ -112,7 +112,16 @@ def test_report_redoes_the_output_step_with_other_output_cards(tmp_path, capsys,
 
     monkeypatch.setattr(mvma2d, "simulate", no_simulation)
     out = tmp_path / "report"
-    assert main(["report", str(run / "result.npz"), "--output-deck", str(deck), "--out", str(out)]) == 0
+    assert main(["report", str(run / "result.npz"), "--output-deck", str(deck), "--out", str(out), "--gif"]) == 0
+    from PIL import Image
+
+    with Image.open(out / "animation.gif") as gif:
+        assert gif.n_frames == 41                      # one per 5 ms output step, 0-200 ms
+    printed = (out / "printout.txt").read_text()
+    # the new card 1001 asks for 1, 6 and 8: the printout holds those, in that order
+    assert [line.split(":")[0] for line in printed.splitlines() if line.startswith("CATEGORY ")] == [
+        "CATEGORY 1", "CATEGORY 6", "CATEGORY 8"]
+    assert "femur load (category 40" in (out / "summary.txt").read_text()
     unfiltered = pd.read_csv(out / "08_unfiltered_severity_indices.csv", comment="#").set_index("measure")
     filtered = pd.read_csv(out / "09_filtered_severity_indices.csv", comment="#").set_index("measure")
     # card 1004 now filters at 300 / 400 Hz, below the 500 Hz the 1 ms record resolves: HIC drops a little
