@@ -93,6 +93,48 @@ def _warn_widened_friction(deck: Deck, model: Model) -> None:
             "step keeps more of the given ramp): " + "; ".join(widened)), stacklevel=3)
 
 
+class KernelRun:
+    """The core's state and record arrays for one run of a packed model, and the call that advances it.
+
+    ``vehicle_half`` is the vehicle motion at every half step (the Runge-Kutta
+    stage times) from the start, at least ``2 n + 1`` rows for ``n`` steps.
+    Row 0 of the records holds the state, accelerations, element forces and
+    contacts at the start time once step 0 has run.
+    """
+
+    def __init__(self, model: Model, vehicle_half: np.ndarray):
+        tc = model.time
+        self.model, self.vehicle_half = model, vehicle_half
+        self.contact = model.contacts.kernel_arrays()
+        n_contacts = model.contacts.n_interactions
+        n_out = tc.n_steps // tc.output_every + 1
+        self.y = np.zeros(ci.NY)
+        self.y[:L.NQ] = model.q0
+        self.y[L.NQ:2 * L.NQ] = model.qd0
+        self.rec_y = np.full((n_out, ci.NY), np.nan)
+        self.rec_qdd = np.full((n_out, L.NQ), np.nan)
+        self.rec_el = np.full((n_out, L.N_ELEMENT), np.nan)
+        self.mu = np.full((tc.n_steps + 1, L.N_MU), np.nan)
+        self.jstate = np.zeros((L.NJ, L.N_JOINT_STATE))
+        self.sstate = np.zeros(L.N_SHOULDER_STATE)
+        self.mstate = np.zeros((L.N_MUSCLE_SITE, L.N_MUSCLE_STATE))
+        self.status = np.zeros(4, dtype=np.int64)
+        self.contact_state = np.zeros((n_contacts, L.N_CONTACT_STATE))
+        self.contact_state[:, L.CS_SPLIT] = -1.0  # no previous split to start the first search from
+        self.material_state = np.zeros((2 * n_contacts, cmat.N_MATERIAL_STATE))
+        self.rec_contact = np.full((n_out, n_contacts, L.N_CONTACT_OUT), np.nan)
+
+    def advance(self, first: int, last: int) -> None:
+        """Integration steps ``first`` to ``last - 1`` (recording as they go)."""
+        m, f = self.model, self.model.forces
+        tc = m.time
+        ci.run(first, last, tc.start, tc.step, tc.output_every, self.y, m.linkage, f.joints, f.neck, f.shoulder,
+               f.muscles, f.muscle_time, f.muscle_value, f.muscle_start, f.reference, f.head, f.head_time,
+               f.head_value, f.head_start, self.jstate, self.sstate, self.mstate, self.rec_y, self.rec_qdd,
+               self.rec_el, self.mu, self.status, self.vehicle_half, self.contact, self.contact_state,
+               self.material_state, self.rec_contact)
+
+
 def simulate(deck: Deck, *, progress: Callable[[float], None] | None = None) -> Result:
     """Run a simulation.
 
@@ -132,51 +174,28 @@ def simulate(deck: Deck, *, progress: Callable[[float], None] | None = None) -> 
     half_steps = tc.start + np.arange(2 * tc.n_steps + 1) * (0.5 * tc.step)  # the Runge-Kutta stage times
     vehicle_half = vehicle_history(model, half_steps)
     vehicle = vehicle_half[::2]
-    f = model.forces
     contacts = model.contacts
+    c = deck.controls
+    missing = [what for what, on in (("belts (card 102 field 1)", c.belt_system), ("the airbag (field 2)", c.airbag),
+                                     ("the steering column (field 3)", c.steering_column)) if on]
+    if missing:
+        warnings.warn("this version of mvma2d does not simulate " + ", ".join(missing) + ": the occupant moves "
+                      "without them, under gravity, its joints and its contacts only", DeckWarning, stacklevel=2)
     if deck.ellipses and deck.regions and contacts.pairs.shape[0] == 0:
         warnings.warn("no ellipse may touch any region: card 106 lists no ellipse-region pair and card 102 "
                       "field 5 (0) reads the list as the allowed pairs", DeckWarning, stacklevel=2)
-    contact = contacts.kernel_arrays()
-    n_contacts = contacts.n_interactions
-    n_out = tc.n_steps // tc.output_every + 1
-    y = np.zeros(ci.NY)
-    y[:L.NQ] = model.q0
-    y[L.NQ:2 * L.NQ] = model.qd0
-    rec_y = np.full((n_out, ci.NY), np.nan)
-    rec_qdd = np.full((n_out, L.NQ), np.nan)
-    rec_el = np.full((n_out, L.N_ELEMENT), np.nan)
-    mu = np.full((tc.n_steps + 1, L.N_MU), np.nan)
-    jstate = np.zeros((L.NJ, L.N_JOINT_STATE))
-    sstate = np.zeros(L.N_SHOULDER_STATE)
-    mstate = np.zeros((L.N_MUSCLE_SITE, L.N_MUSCLE_STATE))
-    status = np.zeros(4, dtype=np.int64)
-    contact_state = np.zeros((n_contacts, L.N_CONTACT_STATE))
-    contact_state[:, L.CS_SPLIT] = -1.0  # no previous split to start the first search from
-    material_state = np.zeros((2 * n_contacts, cmat.N_MATERIAL_STATE))
-    rec_contact = np.full((n_out, n_contacts, L.N_CONTACT_OUT), np.nan)
-
-    def call(first, last, y_, jstate_, sstate_, mstate_, rec_y_, rec_qdd_, rec_el_, mu_, cstate_, matstate_,
-             rec_contact_):
-        ci.run(first, last, tc.start, tc.step, tc.output_every, y_, model.linkage, f.joints, f.neck, f.shoulder,
-               f.muscles, f.muscle_time, f.muscle_value, f.muscle_start, f.reference, f.head, f.head_time,
-               f.head_value, f.head_start, jstate_, sstate_, mstate_, rec_y_, rec_qdd_, rec_el_, mu_, status,
-               vehicle_half, contact, cstate_, matstate_, rec_contact_)
-
     compile_start = _time.perf_counter()
-    call(0, 1, y.copy(), jstate.copy(), sstate.copy(), mstate.copy(), rec_y.copy(), rec_qdd.copy(),
-         rec_el.copy(), mu.copy(), contact_state.copy(), material_state.copy(),
-         rec_contact.copy())  # compiles (or loads the cache) outside the timing
+    KernelRun(model, vehicle_half).advance(0, 1)  # compiles (or loads the cache) outside the timing
     compile_time = _time.perf_counter() - compile_start
-    status[:] = 0
+    run = KernelRun(model, vehicle_half)
+    status = run.status
     limit = deck.controls.execution_time_limit
     start = _time.perf_counter()
     first = 0
     message = ""
     while first <= tc.n_steps:
         last = min(first + CHUNK, tc.n_steps + 1)
-        call(first, last, y, jstate, sstate, mstate, rec_y, rec_qdd, rec_el, mu, contact_state, material_state,
-             rec_contact)
+        run.advance(first, last)
         if status[0] != L.ST_OK:
             break
         first = last
@@ -191,11 +210,11 @@ def simulate(deck: Deck, *, progress: Callable[[float], None] | None = None) -> 
     reached = at if (not failed or status[3]) else at - 1  # the last step recorded
     rows = reached // tc.output_every + 1 if reached >= 0 else 0
     histories = {
-        "step_time": times[:reached + 1], "step_vehicle": vehicle[:reached + 1], "mu": mu[:reached + 1],
-        "q": rec_y[:rows, :L.NQ], "qd": rec_y[:rows, L.NQ:2 * L.NQ], "energy": rec_y[:rows, 2 * L.NQ:],
-        "qdd": rec_qdd[:rows], "elements": rec_el[:rows], "contacts": rec_contact[:rows],
+        "step_time": times[:reached + 1], "step_vehicle": vehicle[:reached + 1], "mu": run.mu[:reached + 1],
+        "q": run.rec_y[:rows, :L.NQ], "qd": run.rec_y[:rows, L.NQ:2 * L.NQ], "energy": run.rec_y[:rows, 2 * L.NQ:],
+        "qdd": run.rec_qdd[:rows], "elements": run.rec_el[:rows], "contacts": run.rec_contact[:rows],
     }
-    _warn_incompatible_unloading(model, material_state)
+    _warn_incompatible_unloading(model, run.material_state)
     result = Result(deck, histories, model.gravity, tc.output_every, wall_time=wall,
                     meta={"compile_time": compile_time})
     if failed:
