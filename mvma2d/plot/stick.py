@@ -75,6 +75,39 @@ def draw_posture(ax, geo: Geometry, *, arrows=(), force_scale: float = 0.0, labe
     return ax
 
 
+def contact_arrows(contacts: np.ndarray, vehicle_row: np.ndarray, metres: float, newtons: float) -> list:
+    """(point, force) pairs in vehicle axes, display units, for the loaded contacts of one record row.
+
+    ``contacts`` is one row of the contact record (interactions, ``N_CONTACT_OUT``), ``vehicle_row``
+    the vehicle state then (SI); ``metres`` and ``newtons`` are the display units' sizes.
+    """
+    vehicle = np.asarray(vehicle_row, dtype=np.float64).reshape(1, -1)
+    force = np.nan_to_num(contacts[:, [L.CO_FX, L.CO_FZ]])
+    keep = np.hypot(force[:, 0], force[:, 1]) > 0
+    points = frames.relative_position(vehicle, contacts[None, keep][..., [L.CO_X, L.CO_Z]])[0] / metres
+    along = frames.components_along_vehicle(vehicle, force[None, keep])[0] / newtons
+    return list(zip(points, along))
+
+
+def hatch_material_sides(ax, geo: Geometry, sides, depth: float, *, highlight=None):
+    """Hatch a band of ``depth`` [length] on each segment's material side.
+
+    ``sides`` holds each segment's sigma (the core's ``SG_SIGMA``: the material normal is
+    sigma (-t_z, t_x) with t from A to B), as the model reads the direction factor.
+    """
+    from matplotlib.patches import Polygon
+
+    for k, ((_, ends), sigma) in enumerate(zip(geo.segments, sides)):
+        t = ends[1] - ends[0]
+        length = float(np.hypot(*t))
+        if length == 0:
+            continue
+        n = sigma * np.array([-t[1], t[0]]) / length
+        band = np.array([ends[0], ends[1], ends[1] + depth * n, ends[0] + depth * n])
+        ax.add_patch(Polygon(band, closed=True, fill=False, hatch="////", lw=0,
+                             color="tab:red" if k == highlight else "tab:brown"))
+
+
 class _Frames:
     """The geometry and contact arrows of a result's output rows, packed once."""
 
@@ -97,13 +130,7 @@ class _Frames:
     def arrows(self, row: int) -> list:
         if self.record is None:
             return []
-        vehicle = self.result.vehicle[row:row + 1]
-        out = self.record[row]
-        force = np.nan_to_num(out[:, [L.CO_FX, L.CO_FZ]])
-        keep = np.hypot(force[:, 0], force[:, 1]) > 0
-        points = frames.relative_position(vehicle, out[None, keep][..., [L.CO_X, L.CO_Z]])[0] / self.metres
-        along = frames.components_along_vehicle(vehicle, force[None, keep])[0] / self.newtons
-        return list(zip(points, along))
+        return contact_arrows(self.record[row], self.result.vehicle[row], self.metres, self.newtons)
 
     def typical_force(self) -> float:
         """The median of the run's non-zero contact forces [force]: a few peaks must not

@@ -220,6 +220,7 @@ class TimeZero:
         tc = model.time
         run = KernelRun(model, vehicle_history(model, tc.start + np.arange(3) * (0.5 * tc.step)))
         run.advance(0, 1)
+        self.last_model, self.last_run = model, run     # for drawing what was evaluated
         q, qd, qdd = run.rec_y[0, :L.NQ], run.rec_y[0, L.NQ:2 * L.NQ], run.rec_qdd[0]
         g = model.gravity
         pos, vel, acc = (np.empty((1, cl.NP, 2)) for _ in range(3))

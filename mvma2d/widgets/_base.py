@@ -1,0 +1,95 @@
+"""What the editors share: a private copy of the deck, a figure shown as a PNG image, a status
+line, and saving that never replaces a file unless asked."""
+
+from __future__ import annotations
+
+import copy
+import io
+import time
+from pathlib import Path
+
+import ipywidgets as w
+import numpy as np
+from matplotlib.figure import Figure
+
+from mvma2d.deck import units
+from mvma2d.deck.model import Deck
+from mvma2d.deck.validate import validate
+from mvma2d.errors import DeckError
+
+
+class Editor:
+    """Base of the editors: ``deck`` is the editor's own copy; every change goes to it.
+
+    Subclasses build their controls, call :meth:`redraw` after each change
+    and keep their callbacks plain methods, so tests drive them without a
+    browser. The figure is a matplotlib ``Figure`` (no pyplot state) shown
+    through an ``ipywidgets.Image``, which every front end displays.
+    """
+
+    def __init__(self, deck: Deck, *, size=(6.0, 4.5)):
+        self.deck = copy.deepcopy(deck)
+        self.figure = Figure(figsize=size)
+        self.ax = self.figure.add_subplot()
+        self.image = w.Image(format="png")
+        self.status = w.HTML()
+        self.path = w.Text(description="save as", placeholder="deck.dat or deck.toml")
+        self.overwrite = w.Checkbox(description="replace an existing file", value=False)
+        self.save_button = w.Button(description="save deck")
+        self.save_button.on_click(lambda _: self.save(self.path.value, overwrite=self.overwrite.value))
+        self.redraw_seconds = 0.0
+        system = self.deck.controls.output_units or self.deck.controls.units
+        self.length_label = units.label("length", system)
+
+    def say(self, text: str, *, error: bool = False) -> None:
+        colour = "#b00020" if error else "#1b5e20"
+        self.status.value = f"<span style='color:{colour}'>{text}</span>"
+
+    def errors(self) -> list[str]:
+        """The deck's validation errors now, as text (empty when it can run)."""
+        return [str(i) for i in validate(self.deck) if i.severity == "error"]
+
+    def redraw(self) -> None:
+        """Draw the deck into the figure and show it; a deck that cannot be drawn says why."""
+        start = time.perf_counter()
+        self.ax.clear()
+        try:
+            self.draw(self.ax)
+        except (DeckError, ValueError, KeyError, IndexError) as exc:
+            self.say(f"cannot draw this deck: {exc}", error=True)
+            return
+        buffer = io.BytesIO()
+        self.figure.savefig(buffer, format="png", dpi=80)
+        self.image.value = buffer.getvalue()
+        self.redraw_seconds = time.perf_counter() - start
+
+    def draw(self, ax) -> None:  # pragma: no cover - every editor draws its own
+        raise NotImplementedError
+
+    def save(self, path, *, overwrite: bool = False) -> Path | None:
+        """Write the edited deck (cards, or TOML for a ``.toml`` suffix); never replaces a file
+        unless ``overwrite``. Returns the path, or None when nothing was written (the status says why)."""
+        from mvma2d.io.decks import save_deck
+
+        if not str(path).strip():
+            self.say("give a file name to save to", error=True)
+            return None
+        problems = self.errors()
+        if problems:
+            self.say("not saved: the deck has errors: " + "; ".join(problems[:3]), error=True)
+            return None
+        try:
+            written = save_deck(self.deck, path, overwrite=overwrite)
+        except (FileExistsError, OSError, ValueError) as exc:
+            self.say(f"not saved: {exc}", error=True)
+            return None
+        self.say(f"saved {written}")
+        return written
+
+
+def fit(ax, points: np.ndarray, margin: float = 0.06) -> None:
+    """Equal-aspect limits around ``points`` (n, 2), z down."""
+    lo, hi = points.min(axis=0), points.max(axis=0)
+    pad = margin * float((hi - lo).max())
+    ax.set_xlim(lo[0] - pad, hi[0] + pad)
+    ax.set_ylim(hi[1] + pad, lo[1] - pad)

@@ -1,0 +1,154 @@
+"""EllipseEditor: the contact-sensing ellipses of cards 219 and 220 on their links."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import fields
+
+import ipywidgets as w
+from matplotlib.patches import Ellipse as EllipsePatch
+
+from mvma2d.deck.model import BODY_NAMES, Deck, Ellipse
+from mvma2d.widgets._base import Editor, fit
+
+#: the numeric fields an ellipse editor shows, with their card 220 meaning
+NUMBERS = ("x", "z", "semi_axis_along", "semi_axis_across")
+RIGID = "(rigid)"
+
+
+class EllipseEditor(Editor):
+    """Add, remove, move and resize ellipses on their links; choose material and friction class.
+
+    The figure is the initial posture from the input alone, the selected
+    ellipse in red. Callbacks: :meth:`select`, :meth:`set_field`,
+    :meth:`add`, :meth:`remove`, :meth:`save`. Every other field of the deck
+    is kept as it was.
+    """
+
+    def __init__(self, deck: Deck):
+        super().__init__(deck)
+        self._quiet = False
+        self.names = w.Dropdown(description="ellipse")
+        self.link = w.Dropdown(options=[(b.replace("_", " "), k + 1) for k, b in enumerate(BODY_NAMES)],
+                               description="link")
+        self.numbers = {f: w.FloatText(description=f.replace("_", " ")) for f in NUMBERS}
+        self.material = w.Dropdown(description="material")
+        self.friction_class = w.BoundedIntText(min=1, max=5, description="friction class")
+        self.new_name = w.Text(description="new name")
+        self.add_button = w.Button(description="add ellipse")
+        self.remove_button = w.Button(description="remove ellipse", button_style="danger")
+        self.add_button.on_click(lambda _: self.add(self.new_name.value, link=self.link.value))
+        self.remove_button.on_click(lambda _: self.remove(self.names.value))
+        self.names.observe(lambda c: self._quiet or self.select(c["new"]), names="value")
+        self.link.observe(lambda c: self._quiet or self.set_field("link", c["new"]), names="value")
+        for f, box in self.numbers.items():
+            box.observe(lambda c, f=f: self._quiet or self.set_field(f, c["new"]), names="value")
+        self.material.observe(lambda c: self._quiet or self.set_field("material", c["new"]), names="value")
+        self.friction_class.observe(lambda c: self._quiet or self.set_field("friction_class", c["new"]),
+                                    names="value")
+        self.selected = None
+        self._refresh_lists()
+        if self.deck.ellipses:
+            self.select(next(iter(self.deck.ellipses)))
+        else:
+            self.redraw()
+        form = w.VBox([self.names, self.link, *self.numbers.values(), self.material, self.friction_class,
+                       w.HBox([self.new_name, self.add_button]), self.remove_button])
+        self.widget = w.VBox([w.HBox([form, self.image]), w.HBox([self.path, self.overwrite, self.save_button]),
+                              self.status])
+
+    def _refresh_lists(self) -> None:
+        self._quiet = True
+        try:
+            self.names.options = list(self.deck.ellipses)
+            materials = [n for n, m in self.deck.materials.items() if m.family == "ellipse"]
+            self.material.options = [RIGID] + materials
+        finally:
+            self._quiet = False
+
+    def select(self, name: str) -> Ellipse:
+        """Show ellipse ``name`` in the form and highlight it."""
+        if name not in self.deck.ellipses:
+            raise KeyError(f"no ellipse {name!r}; the deck has {', '.join(self.deck.ellipses) or 'none'}")
+        self.selected = name
+        e = self.deck.ellipses[name]
+        self._quiet = True
+        try:
+            self.names.value = name
+            self.link.value = e.link
+            for f, box in self.numbers.items():
+                box.value = getattr(e, f)
+            self.material.value = e.material if e.material in self.material.options else RIGID
+            self.friction_class.value = e.friction_class
+        finally:
+            self._quiet = False
+        self.redraw()
+        return e
+
+    def set_field(self, field: str, value) -> None:
+        """Change one field of the selected ellipse (deck units; ``material`` by name, '' or
+        '(rigid)' for rigid) and redraw; a value the deck rejects is reported, and kept for
+        correction."""
+        if self.selected is None:
+            self.say("no ellipse selected", error=True)
+            return
+        known = {f.name for f in fields(Ellipse)}
+        if field not in known:
+            raise KeyError(f"ellipses have no field {field!r}; they have {', '.join(sorted(known))}")
+        if field == "material" and value == RIGID:
+            value = ""
+        setattr(self.deck.ellipses[self.selected], field, value)
+        self._check_and_redraw()
+
+    def add(self, name: str, *, link: int = 1, **values) -> Ellipse:
+        """A new ellipse ``name`` on ``link`` (1-8), semi-axes 1 length unit unless given."""
+        name = name.strip().upper()
+        if not name:
+            self.say("give the new ellipse a name", error=True)
+            return None
+        if name in self.deck.ellipses:
+            self.say(f"an ellipse {name!r} exists already", error=True)
+            return None
+        values = {"semi_axis_along": 1.0, "semi_axis_across": 1.0, **values}
+        self.deck.ellipses[name] = Ellipse(link=link, **values)
+        self._refresh_lists()
+        return self.select(name)
+
+    def remove(self, name: str) -> list:
+        """Remove ellipse ``name`` and the card 106 interactions that name it; returns those."""
+        if name not in self.deck.ellipses:
+            raise KeyError(f"no ellipse {name!r}")
+        del self.deck.ellipses[name]
+        dropped = [i for i in self.deck.interactions if name in (i.first, i.second)]
+        self.deck.interactions = [i for i in self.deck.interactions if name not in (i.first, i.second)]
+        self.selected = None
+        self._refresh_lists()
+        if self.deck.ellipses:
+            self.select(next(iter(self.deck.ellipses)))
+        else:
+            self.redraw()
+        self.say(f"removed {name} and {len(dropped)} interaction{'s' * (len(dropped) != 1)} naming it")
+        return dropped
+
+    def _check_and_redraw(self) -> None:
+        problems = self.errors()
+        if problems:
+            self.say("; ".join(problems[:3]), error=True)
+            return
+        self.redraw()
+        self.say(f"{self.selected}: {self.deck.ellipses[self.selected]}")
+
+    def draw(self, ax) -> None:
+        from mvma2d.plot.printer_plot import deck_geometry
+        from mvma2d.plot.stick import draw_posture
+
+        if self.errors():
+            raise ValueError("; ".join(self.errors()[:2]))
+        geo = deck_geometry(self.deck)
+        draw_posture(ax, geo, label=self.length_label, title="from the input: selected ellipse in red")
+        names = list(self.deck.ellipses)
+        if self.selected in names:
+            centre, along, across, angle = geo.ellipses[names.index(self.selected)]
+            ax.add_patch(EllipsePatch(centre, 2 * along, 2 * across, angle=-math.degrees(angle), fill=False,
+                                      color="tab:red", lw=2.5))
+        fit(ax, geo.outline_points())

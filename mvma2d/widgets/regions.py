@@ -1,0 +1,212 @@
+"""RegionEditor: vehicle-interior regions and their line segments (cards 401-411)."""
+
+from __future__ import annotations
+
+import ipywidgets as w
+import numpy as np
+
+from mvma2d.core import layout as L
+from mvma2d.deck.model import Deck
+from mvma2d.widgets._base import Editor, fit
+
+#: per-segment numbers the editor shows
+SEGMENT_NUMBERS = ("edge_constant", "penetration_limit")
+ENDPOINTS = ("xa", "za", "xb", "zb")
+RIGID = "(rigid)"
+
+
+class RegionEditor(Editor):
+    """Edit regions and segments by their numbers, or by dragging endpoints in the figure.
+
+    The figure hatches each segment's material side as the model reads its
+    direction factor (card 409). An endpoint edit applies at the start time
+    and moves the segment's later positions (card 411) by the same amount, so
+    a prescribed intrusion keeps its shape. Callbacks: :meth:`select`,
+    :meth:`set_segment_field`, :meth:`set_endpoint`, :meth:`set_region_field`,
+    :meth:`press`, :meth:`drag`, :meth:`release`, :meth:`save`. Dragging
+    needs an interactive matplotlib canvas (ipympl in a notebook):
+    :meth:`connect` hooks the mouse events to the same callbacks.
+    """
+
+    def __init__(self, deck: Deck):
+        super().__init__(deck, size=(6.5, 4.5))
+        self._quiet = False
+        self.region = w.Dropdown(description="region", options=list(self.deck.regions))
+        self.segment = w.Dropdown(description="segment")
+        self.ends = {f: w.FloatText(description=f) for f in ENDPOINTS}
+        self.numbers = {f: w.FloatText(description=f.replace("_", " ")) for f in SEGMENT_NUMBERS}
+        self.direction = w.Dropdown(options=[("+1", 1), ("-1", -1)], description="direction")
+        self.material = w.Dropdown(description="material")
+        self.friction_class = w.BoundedIntText(min=1, max=10, description="friction class")
+        self.region.observe(lambda c: self._quiet or self.select(c["new"]), names="value")
+        self.segment.observe(lambda c: self._quiet or self.select(self.region.value, c["new"]), names="value")
+        for f, box in self.ends.items():
+            box.observe(lambda c, f=f: self._quiet or self._endpoint_box(f, c["new"]), names="value")
+        for f, box in self.numbers.items():
+            box.observe(lambda c, f=f: self._quiet or self.set_segment_field(f, c["new"]), names="value")
+        self.direction.observe(lambda c: self._quiet or self.set_segment_field("direction_factor", c["new"]),
+                               names="value")
+        self.material.observe(lambda c: self._quiet or self.set_region_field("material", c["new"]), names="value")
+        self.friction_class.observe(lambda c: self._quiet or self.set_region_field("friction_class", c["new"]),
+                                    names="value")
+        self.current = (None, None)
+        self._dragging = None
+        self._sides = []
+        if self.deck.regions:
+            self.select(next(iter(self.deck.regions)))
+        form = w.VBox([self.region, self.material, self.friction_class, self.segment, *self.ends.values(),
+                       self.direction, *self.numbers.values()])
+        self.widget = w.VBox([w.HBox([form, self.image]), w.HBox([self.path, self.overwrite, self.save_button]),
+                              self.status])
+
+    # -- selection and fields ---------------------------------------------------------------
+
+    def select(self, region: str, segment: int | None = None):
+        """Show region ``region`` and its segment number ``segment`` (from 0; default the first)."""
+        if region not in self.deck.regions:
+            raise KeyError(f"no region {region!r}; the deck has {', '.join(self.deck.regions) or 'none'}")
+        r = self.deck.regions[region]
+        segment = 0 if segment is None else int(segment)
+        if not 0 <= segment < len(r.segments):
+            raise IndexError(f"region {region!r} has {len(r.segments)} segments")
+        self.current = (region, segment)
+        s = r.segments[segment]
+        self._quiet = True
+        try:
+            self.region.value = region
+            self.segment.options = [(f"{k}: {g.name or '(unnamed)'}", k) for k, g in enumerate(r.segments)]
+            self.segment.value = segment
+            for f, box in self.ends.items():
+                box.value = getattr(s.motion[0], f) if s.motion else 0.0
+            for f, box in self.numbers.items():
+                box.value = getattr(s, f)
+            self.direction.value = 1 if s.direction_factor >= 0 else -1
+            materials = [n for n, m in self.deck.materials.items() if m.family == "region"]
+            self.material.options = [RIGID] + materials
+            self.material.value = r.material if r.material in materials else RIGID
+            self.friction_class.value = r.friction_class
+        finally:
+            self._quiet = False
+        self.redraw()
+        return s
+
+    def _segment(self):
+        region, k = self.current
+        if region is None:
+            raise KeyError("no region selected")
+        return self.deck.regions[region].segments[k]
+
+    def set_segment_field(self, field: str, value) -> None:
+        """``edge_constant``, ``penetration_limit``, ``direction_factor`` or ``name`` of the selected segment."""
+        if field not in SEGMENT_NUMBERS + ("direction_factor", "name"):
+            raise KeyError(f"segments have no editable field {field!r}")
+        setattr(self._segment(), field, int(value) if field == "direction_factor" else value)
+        self._check_and_redraw()
+
+    def set_region_field(self, field: str, value) -> None:
+        """``material`` (a region material name, '' or '(rigid)') or ``friction_class`` of the region."""
+        if field not in ("material", "friction_class"):
+            raise KeyError(f"regions have no editable field {field!r}")
+        if field == "material" and value == RIGID:
+            value = ""
+        setattr(self.deck.regions[self.current[0]], field, value)
+        self._check_and_redraw()
+
+    def set_endpoint(self, end: str, x: float, z: float) -> None:
+        """Put endpoint ``'A'`` or ``'B'`` of the selected segment at (x, z) at the start time
+        (vehicle or inertial frame as the region says); later positions move with it."""
+        if end not in ("A", "B"):
+            raise ValueError(f"end must be 'A' or 'B', not {end!r}")
+        s = self._segment()
+        if not s.motion:
+            raise ValueError("the segment has no position (card 410/411)")
+        fx, fz = ("xa", "za") if end == "A" else ("xb", "zb")
+        dx, dz = x - getattr(s.motion[0], fx), z - getattr(s.motion[0], fz)
+        for position in s.motion:
+            setattr(position, fx, getattr(position, fx) + dx)
+            setattr(position, fz, getattr(position, fz) + dz)
+        self._quiet = True
+        try:
+            self.ends[fx].value, self.ends[fz].value = x, z
+        finally:
+            self._quiet = False
+        self._check_and_redraw()
+
+    def _endpoint_box(self, field: str, value: float) -> None:
+        s = self._segment()
+        end = "A" if field in ("xa", "za") else "B"
+        x, z = (getattr(s.motion[0], f"x{end.lower()}"), getattr(s.motion[0], f"z{end.lower()}"))
+        self.set_endpoint(end, value if field[0] == "x" else x, value if field[0] == "z" else z)
+
+    # -- dragging -----------------------------------------------------------------------------
+
+    def press(self, x: float, z: float, tolerance: float = 1.0) -> tuple | None:
+        """Pick the nearest segment endpoint within ``tolerance`` [length] of (x, z); returns
+        (region, segment, end) or None."""
+        best, pick = tolerance, None
+        for name, r in self.deck.regions.items():
+            for k, s in enumerate(r.segments):
+                if not s.motion:
+                    continue
+                p = s.motion[0]
+                for end, (ex, ez) in (("A", (p.xa, p.za)), ("B", (p.xb, p.zb))):
+                    d = float(np.hypot(ex - x, ez - z))
+                    if d <= best:
+                        best, pick = d, (name, k, end)
+        self._dragging = pick
+        if pick is not None:
+            self.select(pick[0], pick[1])
+        return pick
+
+    def drag(self, x: float, z: float) -> None:
+        """Move the picked endpoint to (x, z)."""
+        if self._dragging is not None:
+            self.set_endpoint(self._dragging[2], x, z)
+
+    def release(self) -> None:
+        self._dragging = None
+
+    def connect(self, canvas) -> None:
+        """Hook an interactive canvas's mouse events to :meth:`press`, :meth:`drag`, :meth:`release`
+        (the figure is drawn in output length units; the callbacks take the deck's)."""
+        from mvma2d.plot.printer_plot import _length_unit
+
+        per_input = _length_unit(self.deck)[2]      # display units per input unit
+        canvas.mpl_connect("button_press_event", lambda e: e.xdata is not None
+                           and self.press(e.xdata / per_input, e.ydata / per_input))
+        canvas.mpl_connect("motion_notify_event", lambda e: self._dragging and e.xdata is not None
+                           and self.drag(e.xdata / per_input, e.ydata / per_input))
+        canvas.mpl_connect("button_release_event", lambda e: self.release())
+
+    # -- drawing ------------------------------------------------------------------------------
+
+    def _check_and_redraw(self) -> None:
+        problems = self.errors()
+        if problems:
+            self.say("; ".join(problems[:3]), error=True)
+            return
+        self.redraw()
+        region, k = self.current
+        self.say(f"{region} segment {k}: {self.deck.regions[region].segments[k]}")
+
+    def draw(self, ax) -> None:
+        from mvma2d.pack import pack
+        from mvma2d.plot.printer_plot import deck_geometry
+        from mvma2d.plot.stick import draw_posture, hatch_material_sides
+
+        if self.errors():
+            raise ValueError("; ".join(self.errors()[:2]))
+        geo = deck_geometry(self.deck)
+        segments = pack(self.deck).contacts.segments
+        self._sides = [float(v) for v in segments[:, L.SG_SIGMA]]
+        selected = None
+        if self.current[0] is not None:
+            names = list(self.deck.regions)
+            selected = sum(len(self.deck.regions[n].segments) for n in names[:names.index(self.current[0])])
+            selected += self.current[1]
+        draw_posture(ax, geo, label=self.length_label, title="material sides hatched; selected segment red")
+        points = geo.outline_points()
+        hatch_material_sides(ax, geo, self._sides, 0.03 * float(np.ptp(points[:, 0])), highlight=selected)
+        if selected is not None:
+            ax.plot(*geo.segments[selected][1].T, "-", color="tab:red", lw=3)
+        fit(ax, points)

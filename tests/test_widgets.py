@@ -1,0 +1,120 @@
+"""The editors' callbacks, driven directly and through their controls, as a notebook would."""
+
+import copy
+import warnings
+
+import numpy as np
+import pytest
+
+import mvma2d
+from mvma2d.io.text import write_toml
+from mvma2d.positioning import get_coordinate
+from mvma2d.widgets import EllipseEditor, PostureEditor, RegionEditor
+from tests.conftest import DECKS
+
+
+@pytest.fixture(scope="module")
+def deck():
+    warnings.simplefilter("ignore", mvma2d.DeckWarning)
+    return mvma2d.load_deck(DECKS / "tutorial_example_1.dat")
+
+
+def same_except(a, b, change):
+    """The TOML texts of two decks are equal once ``change`` is applied to a copy of ``a``."""
+    expected = copy.deepcopy(a)
+    change(expected)
+    return write_toml(expected) == write_toml(b)
+
+
+def test_posture_slider_redraws_with_new_residuals(deck):
+    editor = PostureEditor(deck)
+    image, before = editor.image.value, editor.residuals
+    assert before.upward_force == pytest.approx(208.5, abs=0.1)
+    editor.sliders["Z2"].value = deck.initial.z2 - 0.3        # what a slider drag does
+    assert editor.deck.initial.z2 == pytest.approx(deck.initial.z2 - 0.3)
+    assert editor.residuals.upward_force < before.upward_force    # lifted off the cushion a little
+    assert editor.image.value != image and editor.image.value[:4] == b"\x89PNG"
+    assert "upward force" in editor.status.value
+    assert editor.last_update_seconds > 0 and editor.redraw_seconds > 0
+    assert deck.initial.z2 == -21.4                               # the caller's deck is untouched
+
+
+def test_posture_solve_then_save_keeps_every_other_field(deck, tmp_path):
+    editor = PostureEditor(deck)
+    found = editor.solve()
+    assert abs(found.after.largest_angular_acceleration[1]) < abs(found.before.largest_angular_acceleration[1]) / 10
+    for name, slider in editor.sliders.items():
+        assert slider.value == pytest.approx(get_coordinate(editor.deck, name))
+    path = tmp_path / "seated.toml"
+    assert editor.save(path) == path
+    again = mvma2d.load_deck(path)
+
+    def solved(d):
+        d.initial = copy.deepcopy(found.deck.initial)
+    assert same_except(deck, again, solved)
+    assert editor.save(path) is None and "exists" in editor.status.value       # never replaced unasked
+    assert editor.save(path, overwrite=True) == path
+
+
+def test_ellipse_editor_moves_resizes_adds_and_removes(deck, tmp_path):
+    editor = EllipseEditor(deck)
+    editor.names.value = "KNEE"
+    editor.numbers["semi_axis_along"].value = 3.0                # through the control
+    assert editor.deck.ellipses["KNEE"].semi_axis_along == 3.0
+    editor.set_field("material", "CHESTMATL")
+    assert editor.deck.ellipses["KNEE"].material == "CHESTMATL"
+    editor.set_field("material", "(rigid)")
+    assert editor.deck.ellipses["KNEE"].material == ""
+    editor.add("chin", link=1, x=-2.0, z=0.0)
+    assert "CHIN" in editor.deck.ellipses and editor.selected == "CHIN"
+    naming = {(i.first, i.second) for i in deck.interactions if "KNEE" in (i.first, i.second)}
+    dropped = editor.remove("KNEE")
+    assert naming and {(i.first, i.second) for i in dropped} == naming
+    assert all("KNEE" not in (i.first, i.second) for i in editor.deck.interactions)
+    assert "KNEE" in deck.ellipses                                # the caller's deck keeps it
+    with pytest.raises(KeyError, match="no field 'radius'"):
+        editor.set_field("radius", 1.0)
+
+
+def test_ellipse_editor_reports_a_bad_value_and_will_not_save_it(deck, tmp_path):
+    editor = EllipseEditor(deck)
+    editor.select("HEAD")
+    editor.set_field("friction_class", 9)                         # classes are 1-5 (card 219)
+    assert "color:#b00020" in editor.status.value
+    assert editor.save(tmp_path / "bad.dat") is None and not (tmp_path / "bad.dat").exists()
+
+
+def test_region_editor_moves_an_intruding_segment_with_its_motion(deck):
+    editor = RegionEditor(deck)
+    editor.select("INSTRUMENT PANEL", 0)
+    seg = editor.deck.regions["INSTRUMENT PANEL"].segments[0]
+    before = [(p.xa, p.za, p.xb, p.zb) for p in seg.motion]
+    editor.set_endpoint("A", before[0][0] + 1.0, before[0][1] - 0.5)
+    after = [(p.xa, p.za, p.xb, p.zb) for p in seg.motion]
+    np.testing.assert_allclose(np.array(after) - np.array(before), [[1.0, -0.5, 0.0, 0.0]] * len(before))
+    assert editor.ends["xa"].value == pytest.approx(before[0][0] + 1.0)
+
+
+def test_region_editor_drags_the_nearest_endpoint(deck):
+    editor = RegionEditor(deck)
+    bar = editor.deck.regions["KNEE BAR"].segments[0].motion[0]
+    picked = editor.press(bar.xb + 0.2, bar.zb - 0.1)
+    assert picked == ("KNEE BAR", 0, "B") and editor.current == ("KNEE BAR", 0)
+    editor.drag(bar.xb + 2.0, bar.zb)
+    editor.release()
+    assert editor.deck.regions["KNEE BAR"].segments[0].motion[0].xb == pytest.approx(
+        deck.regions["KNEE BAR"].segments[0].motion[0].xb + 2.0)
+    assert editor.press(-100.0, -100.0) is None
+
+
+def test_region_editor_hatches_the_side_the_direction_factor_gives(deck):
+    editor = RegionEditor(deck)
+    editor.select("KNEE BAR")
+    names = list(deck.regions)
+    index = sum(len(deck.regions[n].segments) for n in names[:names.index("KNEE BAR")])
+    side = editor._sides[index]
+    editor.direction.value = -1                                   # through the control
+    assert editor.deck.regions["KNEE BAR"].segments[0].direction_factor == -1
+    assert editor._sides[index] == -side
+    editor.set_region_field("material", "(rigid)")
+    assert editor.deck.regions["KNEE BAR"].material == ""
