@@ -112,3 +112,11 @@ def test_follow_natural_angles_keeps_the_joints_relaxed(deck):
     assert e.deck.joints[2].natural_angle == deck.joints[2].natural_angle
     fresh = mvma2d.load_deck(DECKS / "tutorial_example_1.dat")
     assert [j.natural_angle for j in deck.joints] == [j.natural_angle for j in fresh.joints]   # input untouched
+
+
+def test_the_solved_deck_saves_as_cards_exactly(solved, tmp_path):
+    """Coordinates are rounded to what an 8-column field holds, so the card deck keeps them."""
+    path = mvma2d.save_deck(solved.deck, tmp_path / "seated.dat")
+    again = mvma2d.load_deck(path)
+    for name in solved.free:
+        assert get_coordinate(again, name) == get_coordinate(solved.deck, name)

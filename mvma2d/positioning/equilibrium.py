@@ -347,7 +347,7 @@ class Equilibrium:
 def solve_equilibrium(deck: Deck, free=DEFAULT_FREE, *, vehicle: str = "still",
                       follow_natural_angles: bool = False, max_angle_change: float = 20.0,
                       max_length_change: float | None = None, max_evaluations: int = 2000,
-                      settle_time: float = 0.0) -> Equilibrium:
+                      settle_time: float = 0.0, card_precision: bool = True) -> Equilibrium:
     """The nearest posture, moving only ``free`` coordinates, that minimises the time-zero accelerations.
 
     Minimises, with ``scipy.optimize.least_squares``, the sum of squares of
@@ -380,6 +380,10 @@ def solve_equilibrium(deck: Deck, free=DEFAULT_FREE, *, vehicle: str = "still",
     settle_time : float
         Before the least-squares search, let the free coordinates settle for
         this long [s] under kinetic damping (:func:`settle`); 0 does not.
+    card_precision : bool
+        Round the solved coordinates (and natural angles) to what an 8-column
+        card field holds, so that the deck saves as cards exactly; the
+        ``after`` residuals are those of the rounded posture.
 
     Returns
     -------
@@ -422,6 +426,10 @@ def solve_equilibrium(deck: Deck, free=DEFAULT_FREE, *, vehicle: str = "still",
     u0 = np.clip((origin - start) / scale, -bound, bound)
     solution = least_squares(fun, u0, bounds=(-bound, bound), diff_step=1e-3, max_nfev=max_evaluations)
     best = start + solution.x * scale
+    if card_precision:
+        from mvma2d.io.cards import format_number
+
+        best = np.array([float(format_number(v)) for v in best])
     after = evaluate(dict(zip(free, best)))
     out = copy.deepcopy(deck)
     for name, value in zip(free, best):
@@ -429,5 +437,9 @@ def solve_equilibrium(deck: Deck, free=DEFAULT_FREE, *, vehicle: str = "still",
     if follow_natural_angles:
         for joint, solved in zip(out.joints, evaluate.deck.joints):
             joint.natural_angle = solved.natural_angle
+            if card_precision:
+                from mvma2d.io.cards import format_number
+
+                joint.natural_angle = float(format_number(joint.natural_angle))
     return Equilibrium(out, before, after, free, {n: (float(a), float(b)) for n, a, b in zip(free, start, best)},
                        solution)
