@@ -118,3 +118,22 @@ def test_region_editor_hatches_the_side_the_direction_factor_gives(deck):
     assert editor._sides[index] == -side
     editor.set_region_field("material", "(rigid)")
     assert editor.deck.regions["KNEE BAR"].material == ""
+
+
+def test_region_editor_reads_segments_as_text(deck):
+    editor = RegionEditor(deck)
+    editor.select("SEAT CUSHION")
+    text = editor.text.value
+    assert text.splitlines()[1].startswith('"CUSHION LINE 1"')
+    lines = text.splitlines()
+    words = lines[2].split('" ')[1].split()
+    words[0] = str(float(words[0]) + 1.0)                         # move CUSHION LINE 2's A forward 1 in
+    lines[2] = '"CUSHION LINE 2" ' + " ".join(words)
+    assert editor.apply_text("\n".join(lines))
+    moved = editor.deck.regions["SEAT CUSHION"].segments[1].motion[0].xa
+    assert moved == pytest.approx(deck.regions["SEAT CUSHION"].segments[1].motion[0].xa + 1.0)
+    before = copy.deepcopy(editor.deck)
+    assert not editor.apply_text(text.replace("CUSHION LINE 2\" ", "CUSHION LINE 2\" x", 1))
+    assert "line 2, xa: not a number" in editor.status.value
+    assert not editor.apply_text(text.splitlines()[1])            # one line for two segments
+    assert write_toml(editor.deck) == write_toml(before)          # a bad text changes nothing

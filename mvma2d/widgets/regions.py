@@ -16,13 +16,13 @@ RIGID = "(rigid)"
 
 
 class RegionEditor(Editor):
-    """Edit regions and segments by their numbers, or by dragging endpoints in the figure.
+    """Edit regions and segments by their numbers, as text, or by dragging endpoints in the figure.
 
     The figure hatches each segment's material side as the model reads its
     direction factor (card 409). An endpoint edit applies at the start time
     and moves the segment's later positions (card 411) by the same amount, so
     a prescribed intrusion keeps its shape. Callbacks: :meth:`select`,
-    :meth:`set_segment_field`, :meth:`set_endpoint`, :meth:`set_region_field`,
+    :meth:`set_segment_field`, :meth:`set_endpoint`, :meth:`set_region_field`, :meth:`apply_text`,
     :meth:`press`, :meth:`drag`, :meth:`release`, :meth:`save`. Dragging
     needs an interactive matplotlib canvas (ipympl in a notebook):
     :meth:`connect` hooks the mouse events to the same callbacks.
@@ -49,6 +49,9 @@ class RegionEditor(Editor):
         self.material.observe(lambda c: self._quiet or self.set_region_field("material", c["new"]), names="value")
         self.friction_class.observe(lambda c: self._quiet or self.set_region_field("friction_class", c["new"]),
                                     names="value")
+        self.text = w.Textarea(layout=w.Layout(width="38em", height="8em"))
+        self.apply_button = w.Button(description="apply text")
+        self.apply_button.on_click(lambda _: self.apply_text(self.text.value))
         self.current = (None, None)
         self._dragging = None
         self._sides = []
@@ -56,8 +59,8 @@ class RegionEditor(Editor):
             self.select(next(iter(self.deck.regions)))
         form = w.VBox([self.region, self.material, self.friction_class, self.segment, *self.ends.values(),
                        self.direction, *self.numbers.values()])
-        self.widget = w.VBox([w.HBox([form, self.image]), w.HBox([self.path, self.overwrite, self.save_button]),
-                              self.status])
+        self.widget = w.VBox([w.HBox([form, self.image]), w.HBox([self.text, self.apply_button]),
+                              w.HBox([self.path, self.overwrite, self.save_button]), self.status])
 
     # -- selection and fields ---------------------------------------------------------------
 
@@ -85,10 +88,66 @@ class RegionEditor(Editor):
             self.material.options = [RIGID] + materials
             self.material.value = r.material if r.material in materials else RIGID
             self.friction_class.value = r.friction_class
+            self.text.value = self.segments_text()
         finally:
             self._quiet = False
         self.redraw()
         return s
+
+    #: the columns of :meth:`segments_text`, one segment a line
+    TEXT_COLUMNS = ("name", "xa", "za", "xb", "zb", "direction_factor", "edge_constant", "penetration_limit")
+
+    def segments_text(self) -> str:
+        """The selected region's segments as text, one a line: name (quoted if it has spaces), the
+        endpoints at the start time, direction factor, edge constant, penetration limit."""
+        region = self.deck.regions[self.current[0]]
+        lines = ["# " + " ".join(self.TEXT_COLUMNS)]
+        for g in region.segments:
+            p = g.motion[0]
+            lines.append(f'"{g.name}" {p.xa:g} {p.za:g} {p.xb:g} {p.zb:g} {g.direction_factor:d} '
+                         f"{g.edge_constant:g} {g.penetration_limit:g}")
+        return "\n".join(lines)
+
+    def apply_text(self, text: str) -> bool:
+        """Set the selected region's segments from :meth:`segments_text`'s form (as many lines as it
+        has segments, in order; ``#`` lines ignored). Nothing changes unless every line reads; the
+        status names the first bad line and field."""
+        import shlex
+
+        region = self.deck.regions[self.current[0]]
+        rows = [line for line in text.splitlines() if line.strip() and not line.lstrip().startswith("#")]
+        if len(rows) != len(region.segments):
+            self.say(f"the text has {len(rows)} segment lines; {self.current[0]} has {len(region.segments)}",
+                     error=True)
+            return False
+        parsed = []
+        for number, line in enumerate(rows, 1):
+            words = shlex.split(line)
+            if len(words) != len(self.TEXT_COLUMNS):
+                self.say(f"line {number}: {len(words)} fields, expected {len(self.TEXT_COLUMNS)} "
+                         f"({' '.join(self.TEXT_COLUMNS)})", error=True)
+                return False
+            try:
+                values = [float(v) for v in words[1:5]] + [int(words[5])] + [float(v) for v in words[6:]]
+            except ValueError:
+                bad = next(c for c, v in zip(self.TEXT_COLUMNS[1:], words[1:]) if not _number(v))
+                self.say(f"line {number}, {bad}: not a number", error=True)
+                return False
+            parsed.append((words[0], values))
+        segment = self.current[1]
+        for k, (name, (xa, za, xb, zb, direction, edge, limit)) in enumerate(parsed):
+            g = region.segments[k]
+            g.name, g.direction_factor, g.edge_constant, g.penetration_limit = name, direction, edge, limit
+            self.current = (self.current[0], k)
+            self._quiet = True
+            try:
+                self._move(g, "A", xa, za)
+                self._move(g, "B", xb, zb)
+            finally:
+                self._quiet = False
+        self.current = (self.current[0], segment)
+        self._check_and_redraw()
+        return True
 
     def _segment(self):
         region, k = self.current
@@ -118,6 +177,17 @@ class RegionEditor(Editor):
         if end not in ("A", "B"):
             raise ValueError(f"end must be 'A' or 'B', not {end!r}")
         s = self._segment()
+        self._move(s, end, x, z)
+        fx, fz = ("xa", "za") if end == "A" else ("xb", "zb")
+        self._quiet = True
+        try:
+            self.ends[fx].value, self.ends[fz].value = x, z
+        finally:
+            self._quiet = False
+        self._check_and_redraw()
+
+    @staticmethod
+    def _move(s, end: str, x: float, z: float) -> None:
         if not s.motion:
             raise ValueError("the segment has no position (card 410/411)")
         fx, fz = ("xa", "za") if end == "A" else ("xb", "zb")
@@ -125,12 +195,6 @@ class RegionEditor(Editor):
         for position in s.motion:
             setattr(position, fx, getattr(position, fx) + dx)
             setattr(position, fz, getattr(position, fz) + dz)
-        self._quiet = True
-        try:
-            self.ends[fx].value, self.ends[fz].value = x, z
-        finally:
-            self._quiet = False
-        self._check_and_redraw()
 
     def _endpoint_box(self, field: str, value: float) -> None:
         s = self._segment()
@@ -210,3 +274,11 @@ class RegionEditor(Editor):
         if selected is not None:
             ax.plot(*geo.segments[selected][1].T, "-", color="tab:red", lw=3)
         fit(ax, points)
+
+
+def _number(text: str) -> bool:
+    try:
+        float(text)
+    except ValueError:
+        return False
+    return True
