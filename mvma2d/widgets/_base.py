@@ -63,6 +63,19 @@ class Editor:
         self.image.value = buffer.getvalue()
         self.redraw_seconds = time.perf_counter() - start
 
+    def changed(self) -> None:
+        """After an edit: report the deck's errors (the edit stays, for correction), or redraw and
+        describe what is selected now."""
+        problems = self.errors()
+        if problems:
+            self.say("; ".join(problems[:3]), error=True)
+            return
+        self.redraw()
+        self.say(self.describe())
+
+    def describe(self) -> str:  # pragma: no cover - every editor says what it has selected
+        raise NotImplementedError
+
     def draw(self, ax) -> None:  # pragma: no cover - every editor draws its own
         raise NotImplementedError
 

@@ -48,10 +48,7 @@ class EllipseEditor(Editor):
                                     names="value")
         self.selected = None
         self._refresh_lists()
-        if self.deck.ellipses:
-            self.select(next(iter(self.deck.ellipses)))
-        else:
-            self.redraw()
+        self._select_first()
         form = w.VBox([self.names, self.link, *self.numbers.values(), self.material, self.friction_class,
                        w.HBox([self.new_name, self.add_button]), self.remove_button])
         self.widget = w.VBox([w.HBox([form, self.image]), w.HBox([self.path, self.overwrite, self.save_button]),
@@ -98,7 +95,7 @@ class EllipseEditor(Editor):
         if field == "material" and value == RIGID:
             value = ""
         setattr(self.deck.ellipses[self.selected], field, value)
-        self._check_and_redraw()
+        self.changed()
 
     def add(self, name: str, *, link: int = 1, **values) -> Ellipse:
         """A new ellipse ``name`` on ``link`` (1-8), semi-axes 1 length unit unless given."""
@@ -123,20 +120,18 @@ class EllipseEditor(Editor):
         self.deck.interactions = [i for i in self.deck.interactions if name not in (i.first, i.second)]
         self.selected = None
         self._refresh_lists()
+        self._select_first()
+        self.say(f"removed {name} and {len(dropped)} interaction{'s' * (len(dropped) != 1)} naming it")
+        return dropped
+
+    def describe(self) -> str:
+        return f"{self.selected}: {self.deck.ellipses[self.selected]}"
+
+    def _select_first(self) -> None:
         if self.deck.ellipses:
             self.select(next(iter(self.deck.ellipses)))
         else:
             self.redraw()
-        self.say(f"removed {name} and {len(dropped)} interaction{'s' * (len(dropped) != 1)} naming it")
-        return dropped
-
-    def _check_and_redraw(self) -> None:
-        problems = self.errors()
-        if problems:
-            self.say("; ".join(problems[:3]), error=True)
-            return
-        self.redraw()
-        self.say(f"{self.selected}: {self.deck.ellipses[self.selected]}")
 
     def draw(self, ax) -> None:
         from mvma2d.plot.printer_plot import deck_geometry

@@ -146,7 +146,7 @@ class RegionEditor(Editor):
             finally:
                 self._quiet = False
         self.current = (self.current[0], segment)
-        self._check_and_redraw()
+        self.changed()
         return True
 
     def _segment(self):
@@ -160,7 +160,7 @@ class RegionEditor(Editor):
         if field not in SEGMENT_NUMBERS + ("direction_factor", "name"):
             raise KeyError(f"segments have no editable field {field!r}")
         setattr(self._segment(), field, int(value) if field == "direction_factor" else value)
-        self._check_and_redraw()
+        self.changed()
 
     def set_region_field(self, field: str, value) -> None:
         """``material`` (a region material name, '' or '(rigid)') or ``friction_class`` of the region."""
@@ -169,7 +169,7 @@ class RegionEditor(Editor):
         if field == "material" and value == RIGID:
             value = ""
         setattr(self.deck.regions[self.current[0]], field, value)
-        self._check_and_redraw()
+        self.changed()
 
     def set_endpoint(self, end: str, x: float, z: float) -> None:
         """Put endpoint ``'A'`` or ``'B'`` of the selected segment at (x, z) at the start time
@@ -184,7 +184,7 @@ class RegionEditor(Editor):
             self.ends[fx].value, self.ends[fz].value = x, z
         finally:
             self._quiet = False
-        self._check_and_redraw()
+        self.changed()
 
     @staticmethod
     def _move(s, end: str, x: float, z: float) -> None:
@@ -244,14 +244,9 @@ class RegionEditor(Editor):
 
     # -- drawing ------------------------------------------------------------------------------
 
-    def _check_and_redraw(self) -> None:
-        problems = self.errors()
-        if problems:
-            self.say("; ".join(problems[:3]), error=True)
-            return
-        self.redraw()
+    def describe(self) -> str:
         region, k = self.current
-        self.say(f"{region} segment {k}: {self.deck.regions[region].segments[k]}")
+        return f"{region} segment {k}: {self.deck.regions[region].segments[k]}"
 
     def draw(self, ax) -> None:
         from mvma2d.pack import pack
