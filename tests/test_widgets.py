@@ -137,3 +137,37 @@ def test_region_editor_reads_segments_as_text(deck):
     assert "line 2, xa: not a number" in editor.status.value
     assert not editor.apply_text(text.splitlines()[1])            # one line for two segments
     assert write_toml(editor.deck) == write_toml(before)          # a bad text changes nothing
+
+
+def test_region_editor_follows_mouse_events_on_a_canvas(deck):
+    """connect(): press, motion and release events on the figure's canvas drag an endpoint, as
+    ipympl delivers them (here synthesised on the Agg canvas, in pixels)."""
+    from matplotlib.backend_bases import MouseEvent
+
+    editor = RegionEditor(deck)
+    canvas = editor.figure.canvas
+    editor.connect(canvas)
+    bar = copy.deepcopy(editor.deck.regions["KNEE BAR"].segments[0].motion[0])
+
+    def send(name, x, z, button=1):
+        px, py = editor.ax.transData.transform((x, z))
+        canvas.callbacks.process(name, MouseEvent(name, canvas, px, py, button=button))
+
+    send("button_press_event", bar.xa, bar.za)
+    send("motion_notify_event", bar.xa - 1.5, bar.za + 0.5)
+    send("button_release_event", bar.xa - 1.5, bar.za + 0.5)
+    moved = editor.deck.regions["KNEE BAR"].segments[0].motion[0]
+    assert (moved.xa, moved.za) == pytest.approx((bar.xa - 1.5, bar.za + 0.5), abs=1e-6)
+    send("motion_notify_event", bar.xa, bar.za)                   # released: no more dragging
+    assert moved.xa == pytest.approx(bar.xa - 1.5, abs=1e-6)
+
+
+def test_ellipse_editor_saves_every_field_it_does_not_show(deck, tmp_path):
+    editor = EllipseEditor(deck)
+    editor.select("THIGH")
+    editor.set_field("semi_axis_across", 3.5)
+    again = mvma2d.load_deck(editor.save(tmp_path / "thigh.toml"))
+
+    def wider(d):
+        d.ellipses["THIGH"].semi_axis_across = 3.5
+    assert same_except(deck, again, wider)
