@@ -52,7 +52,9 @@ class Editor:
     def redraw(self) -> None:
         """Draw the deck into the figure and show it; a deck that cannot be drawn says why."""
         start = time.perf_counter()
-        self.ax.clear()
+        # remove the drawn artists but keep the axes: rebuilding the ticks took half the redraw
+        for artist in [*self.ax.lines, *self.ax.patches, *self.ax.texts, *self.ax.collections]:
+            artist.remove()
         try:
             self.draw(self.ax)
         except (DeckError, ValueError, KeyError, IndexError) as exc:
