@@ -12,6 +12,8 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
+
 from mvma2d.deck import model as m
 from mvma2d.deck import units
 from mvma2d.errors import DeckIssue
@@ -269,26 +271,21 @@ class _Checker:
         lo = max(mat.yield_deflection, 1e-9)
         if top <= lo:
             return
-        n = 400
-        area = 0.0
-        prev_x, prev_f = 0.0, 0.0
-        for k in range(1, n + 1):
-            x = top * k / n
-            f = curve_value(load, x)
-            area += 0.5 * (f + prev_f) * (x - prev_x)
-            prev_x, prev_f = x, f
-            if x <= lo or area <= 0 or f <= 0:
-                continue
-            g = curve_value(pair[0], x)
-            r = curve_value(pair[1], x)
-            limit = (x - g * x) * f / 2 / area
-            if r > limit + 1e-9:
-                self.warn(f"material {name!r}: at a turnaround deflection of {x:.3g} the G-ratio {g:.3g} and "
-                          f"R-ratio {r:.3g} are incompatible: R must not exceed C/A_L = {limit:.3g} "
-                          "(Module 6-2 slides 9-10); unloading there will be a straight line to the permanent "
-                          "set, ignoring R. Reducing G is usually better than reducing R.",
-                          ("material", name), _first_card(mat) + 1, 9)
-                return
+        x = top * np.arange(1, 401) / 400
+        f = curve_values(load, x)
+        # trapezoids from (0, 0): the loading energy A_L up to each turnaround
+        area = np.cumsum(0.5 * (f + np.concatenate([[0.0], f[:-1]])) * np.diff(x, prepend=0.0))
+        g, r = curve_values(pair[0], x), curve_values(pair[1], x)
+        tested = (x > lo) & (area > 0) & (f > 0)
+        limit = np.where(tested, (x - g * x) * f / 2 / np.where(area > 0, area, 1.0), np.inf)
+        broken = np.flatnonzero(r > limit + 1e-9)
+        if broken.size:
+            k = broken[0]
+            self.warn(f"material {name!r}: at a turnaround deflection of {x[k]:.3g} the G-ratio {g[k]:.3g} and "
+                      f"R-ratio {r[k]:.3g} are incompatible: R must not exceed C/A_L = {limit[k]:.3g} "
+                      "(Module 6-2 slides 9-10); unloading there will be a straight line to the permanent "
+                      "set, ignoring R. Reducing G is usually better than reducing R.",
+                      ("material", name), _first_card(mat) + 1, 9)
 
     def segment(self, region, s):
         where = ("segment", s.name)
@@ -416,18 +413,26 @@ def _first_card(mat):
 
 def curve_value(curve: m.Curve, x: float) -> float:
     """Value of a material curve at ``x``: linear between points, held beyond the ends."""
+    return float(curve_values(curve, np.array([x]))[0])
+
+
+def curve_values(curve: m.Curve, x: np.ndarray) -> np.ndarray:
+    """A material curve at every element of ``x``: linear between points (at a vertical step
+    the value before it), held beyond the ends; a polynomial one ``a1 x + ... + a6 x^6``, or
+    ``c0 + c1 x + ...`` for a ratio curve."""
+    x = np.asarray(x, dtype=np.float64)
     if curve.polynomial:
-        c = curve.polynomial
-        if curve.role in ("g_ratio", "r_ratio"):
-            return sum(ck * x**k for k, ck in enumerate(c))
-        return sum(ck * x ** (k + 1) for k, ck in enumerate(c))
-    pts = curve.points
-    if x <= pts[0][0]:
-        return pts[0][1]
-    for (x0, y0), (x1, y1) in zip(pts, pts[1:]):
-        if x <= x1:
-            return y0 + (y1 - y0) * (x - x0) / (x1 - x0) if x1 > x0 else y1
-    return pts[-1][1]
+        first = 0 if curve.role in ("g_ratio", "r_ratio") else 1
+        return sum(ck * x ** (k + first) for k, ck in enumerate(curve.polynomial))
+    pts = np.asarray(curve.points, dtype=np.float64)
+    xs, ys = pts[:, 0], pts[:, 1]
+    if len(xs) == 1:
+        return np.full_like(x, ys[0])
+    i = np.clip(np.searchsorted(xs, x, side="left"), 1, len(xs) - 1)   # first point at or beyond x
+    x0, x1, y0, y1 = xs[i - 1], xs[i], ys[i - 1], ys[i]
+    span = np.where(x1 > x0, x1 - x0, 1.0)
+    out = np.where(x1 > x0, y0 + (y1 - y0) * (x - x0) / span, y1)
+    return np.where(x <= xs[0], ys[0], np.where(x > xs[-1], ys[-1], out))
 
 
 def validate(deck: m.Deck, *, source: dict | None = None, file: str | None = None,
