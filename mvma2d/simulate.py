@@ -58,7 +58,7 @@ def _warn_incompatible_unloading(model: Model, material_state: np.ndarray) -> No
     names = c.interaction_names()
     materials = {row: name for name, row in c.material_rows.items()}
     flagged = []
-    for slot in np.flatnonzero(material_state[:, cmat.MST_INCOMPATIBLE] > 0):
+    for slot in np.flatnonzero(material_state[:, cmat.MST_UNLOADED_INCOMPATIBLE] > 0):
         k, side = divmod(int(slot), 2)
         first, second, segment = names[k]
         if k < c.pairs.shape[0]:

@@ -183,11 +183,10 @@ axes[1].set(xlabel="HIP deflection [in]", ylabel="normal force [lb]", title="for
 # turnaround deflection, the permanent set $\omega$, whether G and R are compatible there, and the
 # hip's rebound speed.
 #
-# One difference from the tutorial to know about: `simulate` also warns that HIPMATL's G and R
-# "were incompatible at a turnaround" whatever G is. Its check fires at every new maximum while
-# the hip is still loading, so already at the tiny deflections (0.02 in) where the reading of the
-# deck found CGR incompatible; the one unloading that happens here, from about 2 in, is checked
-# below.
+# `simulate` warns that G and R "were incompatible at a turnaround" only when an unloading really
+# followed the straight line: here at G = 0.9, not at 0.1 or 0.5. (The deck check when the deck
+# is read is stricter: it tests every possible turnaround, and finds CGR incompatible already at
+# 0.02 in, a deflection this drop passes without turning there.)
 
 # %%
 ellipse_materials = pack_materials(base, "ellipse")

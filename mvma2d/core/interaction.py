@@ -343,19 +343,31 @@ def update_contacts(t, vrow, vehicle, q, qd, pos, jac, ellipses, segments, motio
         e = pairs[k, 0]
         g = pairs[k, 1]
         cc.penetration_update(contact_state[:, CS_PENETRATION], k, d, edge, segments[g, SG_LIMIT])
+        m1 = int(ellipses[e, CE_MATERIAL])
+        m2 = int(segments[g, SG_MATERIAL])
         if contact_state[k, CS_PENETRATION] == cc.PS_REAL:
-            m1 = int(ellipses[e, CE_MATERIAL])
-            m2 = int(segments[g, SG_MATERIAL])
             _settle(materials, curves, points, m1, m2, k, d, contact_state, material_state, controls,
                     controls[CC_RIGID_REGION])
+        else:
+            _released(materials, curves, points, m1, m2, k, material_state)
     for j in range(body_pairs.shape[0]):
         k = n + j
         e1 = body_pairs[j, 0]
         e2 = body_pairs[j, 1]
         delta = _pair_geometry(j, q, qd, pos, jac, ellipses, body_pairs)[0]
+        m1, m2 = int(ellipses[e1, CE_MATERIAL]), int(ellipses[e2, CE_MATERIAL])
         if delta > 0.0:
-            _settle(materials, curves, points, int(ellipses[e1, CE_MATERIAL]), int(ellipses[e2, CE_MATERIAL]),
-                    k, delta, contact_state, material_state, controls, controls[CC_RIGID_BODY])
+            _settle(materials, curves, points, m1, m2, k, delta, contact_state, material_state, controls,
+                    controls[CC_RIGID_BODY])
+        else:
+            _released(materials, curves, points, m1, m2, k, material_state)
+
+
+@jit
+def _released(materials, curves, points, m1, m2, k, material_state):
+    """Out of contact: both elements are fully unloaded (their histories only learn that)."""
+    cmat.material_update(materials, m1, curves, points, 0.0, material_state, 2 * k)
+    cmat.material_update(materials, m2, curves, points, 0.0, material_state, 2 * k + 1)
 
 
 @jit

@@ -54,7 +54,9 @@ With ``F = f_s(X)``, ``A_L = int_0^X f_s`` (:func:`loading_energy`), ``G``,
      ``p = 6 r - 2`` (``a = p F / w >= 0``, ``b = (1 - p) F / w^2 >= 0``);
    * ``r > 1/2`` (``R > C / A_L``, ``C = F w / 2``: incompatible G and R):
      the straight line to ``omega`` (``p = 1``), ignoring R, and
-     ``MST_INCOMPATIBLE`` is set (it stays set: a warning is due);
+     ``MST_INCOMPATIBLE`` is set while that curve applies; once a step ends
+     below such an ``X`` (the unloading really ignored R), the sticky
+     ``MST_UNLOADED_INCOMPATIBLE`` is set and a warning is due;
    * ``0 < r < 1/3``: no quadratic through both points with that area is
      monotonic (it dips below zero), so ``u = F t^n`` with
      ``n = 1 / r - 1 > 2``, which keeps both ``omega`` and ``A`` exact and is
@@ -109,8 +111,9 @@ MST_FORCE = 4              # F, static force at X [N]
 MST_WIDTH = 5              # w = X - omega [m]
 MST_LINEAR = 6             # p, linear share of the curve [-]
 MST_POWER = 7              # n, exponent of the rest [-]
-MST_INCOMPATIBLE = 8       # 1.0 once any turnaround met incompatible G and R (sticky)
-N_MATERIAL_STATE = 9
+MST_INCOMPATIBLE = 8       # 1.0 while the unloading curve from X is the straight line of incompatible G, R
+MST_UNLOADED_INCOMPATIBLE = 9  # 1.0 once a step ended below such an X: unloading ignored R (sticky)
+N_MATERIAL_STATE = 10
 
 # 4-point Gauss-Legendre rule on [0, 1]: exact for degree 7 (the 6th-order loading polynomial)
 _GL_X, _GL_W = np.polynomial.legendre.leggauss(4)
@@ -477,7 +480,9 @@ def material_update(materials, m, curves, points, d, state, s):
 
     When `d` exceeds ``X``: adds ``int_X^d f_s`` to ``MST_ENERGY``, raises
     ``X``, marks the spike lost if ``X > delta_A`` and rebuilds the unloading
-    curve (:func:`unloading_curve`); ``MST_INCOMPATIBLE`` is only ever set.
+    curve (:func:`unloading_curve`), ``MST_INCOMPATIBLE`` saying whether it is
+    the incompatible-G-R straight line. When `d` is below ``X`` on such a
+    curve, sets the sticky ``MST_UNLOADED_INCOMPATIBLE``.
 
     Parameters
     ----------
@@ -491,6 +496,8 @@ def material_update(materials, m, curves, points, d, state, s):
         Element row.
     """
     xmax = state[s, MST_MAX]
+    if d < xmax and state[s, MST_INCOMPATIBLE] != 0.0:
+        state[s, MST_UNLOADED_INCOMPATIBLE] = 1.0
     if d <= xmax or materials[m, MAT_RIGID] != 0.0:
         return
     state[s, MST_ENERGY] += static_integral(materials, m, curves, points, xmax, d)
@@ -503,8 +510,7 @@ def material_update(materials, m, curves, points, d, state, s):
     state[s, MST_WIDTH] = w
     state[s, MST_LINEAR] = p
     state[s, MST_POWER] = n
-    if bad:
-        state[s, MST_INCOMPATIBLE] = 1.0
+    state[s, MST_INCOMPATIBLE] = 1.0 if bad else 0.0
 
 
 @jit

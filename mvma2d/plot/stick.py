@@ -157,12 +157,17 @@ class _Frames:
 
 def draw_frame(ax, result, time_ms: float, *, force_scale: float | None = None, limits=None):
     """Draw the occupant, its ellipses, the interior and the contact forces at the output time
-    nearest ``time_ms`` [ms]; ``force_scale`` [length/force] as in :func:`draw_posture`, None for
-    the default, 0 for no arrows."""
+    nearest ``time_ms`` [ms]; ``force_scale`` [length/force] as in :func:`draw_posture`, 0 for no
+    arrows, None for the default of a single frame: its largest force a quarter of its width."""
     f = _Frames(result)
     row = f.row(time_ms)
-    scale = f.scale(force_scale, limits or f.limits([row]))
-    return draw_posture(ax, f.geometry(row), arrows=f.arrows(row), force_scale=scale, label=f.label,
+    arrows = f.arrows(row)
+    if force_scale is None:
+        frame = limits or f.limits([row])
+        largest = max((float(np.hypot(*force)) for _, force in arrows), default=0.0)
+        force_scale = 0.25 * (frame[0][1] - frame[0][0]) / largest if largest > 0 else 0.0
+    scale = force_scale
+    return draw_posture(ax, f.geometry(row), arrows=arrows, force_scale=scale, label=f.label,
                         limits=limits)
 
 

@@ -90,7 +90,10 @@ def standard_indicator_tests(result, system: str, every_step: bool = False) -> p
                 (filtered_body_axis_accelerations if filtered else body_axis_accelerations)(result),
                 (filtered_severity_indices if filtered else unfiltered_severity_indices)(result, "si")
                 .set_index("measure")["value"])
-        row = {"indicator": k + 1, "quantity": name, "filtered": filtered, "test value": test}
+        system = result.deck.controls.units
+        label = name.replace("[force]", f"[{units.label('force', system)}]").replace(
+            "[length]", f"[{units.label('length', system)}]")
+        row = {"indicator": k + 1, "quantity": label, "filtered": filtered, "test value": test}
         t, x, scalar = _indicator(result, run, k, *measures[filtered])
         if t is None and isinstance(x, str):
             row.update({"peak": np.nan, "time of peak [ms]": np.nan, "exceeded": None, "intervals [ms]": x})

@@ -620,3 +620,22 @@ def test_pack_webbing_in_strain_keeps_deflections_unconverted():
     assert ma.materials[w, MAT_YIELD] == 0.01                        # strain, not converted
     assert ma.materials[w, MAT_SLOPE] == pytest.approx(1e5 * LB)     # lb per unit strain -> N
     assert static_force(ma.materials, w, ma.curves, ma.points, 0.05) == pytest.approx(1500 * LB)
+
+
+def test_incompatible_g_r_is_reported_only_once_unloading_uses_it():
+    """Loading past an incompatible X sets the current-curve flag, not the warning; a step that
+    ends below X on that curve sets the sticky warning flag; a compatible new X clears the first."""
+    from mvma2d.core.materials import MST_UNLOADED_INCOMPATIBLE
+
+    el = linear_material(1e4, g=0.6, r=0.9)          # R > 1 - G: incompatible at every X
+    el.load(0.01, 0.02)
+    assert el.state[0, MST_INCOMPATIBLE] == 1.0 and el.state[0, MST_UNLOADED_INCOMPATIBLE] == 0.0
+    el.load(0.02)                                     # holding at X is not unloading
+    assert el.state[0, MST_UNLOADED_INCOMPATIBLE] == 0.0
+    el.load(0.019)
+    assert el.state[0, MST_UNLOADED_INCOMPATIBLE] == 1.0
+    el.load(0.03, 0.0)
+    assert el.state[0, MST_UNLOADED_INCOMPATIBLE] == 1.0   # sticky
+    ok = linear_material(1e4, g=0.1, r=0.5)          # compatible
+    ok.load(0.02, 0.01, 0.0)
+    assert ok.state[0, MST_INCOMPATIBLE] == 0.0 and ok.state[0, MST_UNLOADED_INCOMPATIBLE] == 0.0
