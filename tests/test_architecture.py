@@ -19,6 +19,6 @@ def test_import_contracts_hold():
 
 
 def test_ruff_is_clean():
-    run = subprocess.run([sys.executable, "-m", "ruff", "check", "mvma2d", "tests", "validation"],
+    run = subprocess.run([sys.executable, "-m", "ruff", "check", "mvma2d", "tests", "validation", "notebooks"],
                          cwd=ROOT, capture_output=True, text=True)
     assert run.returncode == 0, run.stdout + run.stderr
