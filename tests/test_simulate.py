@@ -71,3 +71,18 @@ def test_incompatible_unloading_met_in_the_run_is_warned_about_by_interaction():
         mvma2d.simulate(deck)
     said = [str(w.message) for w in caught if "ignored R" in str(w.message)]
     assert len(said) == 1 and "HIPMATL (HIP on SEAT CUSHION / CUSHION LINE 1)" in said[0]
+
+
+def test_example_2_warns_that_its_belts_are_not_simulated():
+    import warnings
+
+    import mvma2d
+    from tests.conftest import DECKS
+
+    deck = mvma2d.load_deck(DECKS / "tutorial_example_2.dat")
+    deck.controls.end_time = 10.0
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        mvma2d.simulate(deck)
+    said = [str(w.message) for w in caught if issubclass(w.category, mvma2d.DeckWarning)]
+    assert any("does not simulate belts (card 102 field 1)" in m for m in said)

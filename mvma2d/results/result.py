@@ -90,20 +90,17 @@ class Result:
                     "mvma2d does not simulate the steering column yet; the run had none")
         if n == 45:
             return "printer plots are text, not a table: mvma2d.plot.printer_plot.printer_plot_text"
-        reasons = {
-            7: not (o.cutoff_frequency > 0 and o.termination_frequency > 0 and o.filter_weights > 0),
-            9: not (o.cutoff_frequency > 0 and o.termination_frequency > 0 and o.filter_weights > 0),
-            40: not (o.femur_sensor_position > 0 or o.femur_sensor_mass > 0),
-            41: not o.angle_tests, 42: not o.standard_tests or not any(o.test_values),
-            43: not o.type_a, 44: not o.type_b,
-        }
-        if reasons.get(n):
-            return {7: "needs the Martin-Graham filter settings of card 1004",
-                    9: "needs the Martin-Graham filter settings of card 1004",
-                    40: "needs the femur sensor position and mass of card 1003",
-                    41: "card 1200 does not ask for the joint angle tests",
-                    42: "cards 1100-1102 ask for no standard indicator test",
-                    43: "no Type A comparison (card 1300)", 44: "no Type B comparison (card 1401)"}[n]
+        filtering = o.cutoff_frequency > 0 and o.termination_frequency > 0 and o.filter_weights > 0
+        needs = (((7, 9), filtering, "needs the Martin-Graham filter settings of card 1004"),
+                 ((40,), o.femur_sensor_position > 0 or o.femur_sensor_mass > 0,
+                  "needs the femur sensor position and mass of card 1003"),
+                 ((41,), o.angle_tests, "card 1200 does not ask for the joint angle tests"),
+                 ((42,), o.standard_tests and any(o.test_values), "cards 1100-1102 ask for no standard indicator test"),
+                 ((43,), o.type_a, "no Type A comparison (card 1300)"),
+                 ((44,), o.type_b, "no Type B comparison (card 1401)"))
+        for numbers, present, reason in needs:
+            if n in numbers and not present:
+                return reason
         if n not in BUILDERS:
             return "not computed by this version of mvma2d"
         return None
