@@ -74,7 +74,8 @@ _ATTRIBUTES = {"X2": "x2", "Z2": "z2", "neck_length": "neck_length", "shoulder_x
 
 @dataclass
 class Residuals:
-    """The time-zero measures of slide 7-8 for one posture, in the deck's units.
+    """The time-zero measures of slide 7-8 for one posture; forces and torques in the deck's
+    output units (card 101), accelerations in g and rad/s^2.
 
     Attributes
     ----------
