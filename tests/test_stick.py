@@ -55,12 +55,13 @@ def test_contact_arrows_point_along_the_recorded_forces(example_1):
     row = f.row(20.0)
     arrows = f.arrows(row)
     t4 = example_1.table(4)
-    loaded = t4[(t4["time [ms]"] == 20.0) & (t4.filter(like="normal force").iloc[:, 0] > 0)]
+    loaded = t4[(t4["time [ms]"] == 20.0) & (t4["normal force [lb]"] > 0)]
     assert len(arrows) == len(loaded) > 0
-    # the seat carries the occupant: the summed contact force points up (negative z) and is
-    # about its weight at rest (Example 1 starts at 208 lb against 163.5 lb, README)
-    total = sum(force for _, force in arrows)
-    assert 100.0 < -total[1] < 400.0
+    # each arrow starts at a contact point category 4 prints, with its normal and friction force
+    printed = sorted(zip(loaded["contact vehicle x [in]"], loaded["contact vehicle z [in]"],
+                         np.hypot(loaded["normal force [lb]"], loaded["tangential force [lb]"])))
+    drawn = sorted((p[0], p[1], float(np.hypot(*f))) for p, f in arrows)
+    np.testing.assert_allclose(drawn, printed, rtol=1e-9, atol=1e-9)
     fig, ax = plt.subplots()
     draw_frame(ax, example_1, 20.0, force_scale=0.05)
     assert len(ax.texts) == len(arrows)                 # annotations carry the arrows

@@ -75,6 +75,14 @@ def draw_posture(ax, geo: Geometry, *, arrows=(), force_scale: float = 0.0, labe
     return ax
 
 
+def frame_limits(points: np.ndarray, margin: float = 0.05):
+    """((x_left, x_right), (z_top, z_bottom)) around ``points`` (n, 2), padded by ``margin`` of the
+    larger extent, for :func:`draw_posture`'s ``limits``."""
+    lo, hi = points.min(axis=0), points.max(axis=0)
+    pad = margin * float((hi - lo).max())
+    return (lo[0] - pad, hi[0] + pad), (lo[1] - pad, hi[1] + pad)
+
+
 def contact_arrows(contacts: np.ndarray, vehicle_row: np.ndarray, metres: float, newtons: float) -> list:
     """(point, force) pairs in vehicle axes, display units, for the loaded contacts of one record row.
 
@@ -119,13 +127,17 @@ class _Frames:
         self.newtons = units.to_si("force", system)
         record = result.histories.get("contacts")
         self.record = None if record is None or record.shape[1] == 0 else record
+        self._geometries: dict[int, Geometry] = {}
 
     def row(self, time_ms: float) -> int:
         return int(np.argmin(np.abs(self.result.time * 1e3 - time_ms)))
 
     def geometry(self, row: int) -> Geometry:
-        r = self.result
-        return geometry(self.model, r.histories["q"][row], r.vehicle[row], float(r.time[row]), self.metres)
+        if row not in self._geometries:   # limits and drawing both need it: build it once
+            r = self.result
+            self._geometries[row] = geometry(self.model, r.histories["q"][row], r.vehicle[row],
+                                             float(r.time[row]), self.metres)
+        return self._geometries[row]
 
     def arrows(self, row: int) -> list:
         if self.record is None:
@@ -142,11 +154,8 @@ class _Frames:
         size = size[size > 0]
         return float(np.median(size)) / self.newtons if size.size else 0.0
 
-    def limits(self, rows, margin: float = 0.05):
-        pts = np.vstack([self.geometry(k).outline_points() for k in rows])
-        lo, hi = pts.min(axis=0), pts.max(axis=0)
-        pad = margin * (hi - lo).max()
-        return (lo[0] - pad, hi[0] + pad), (lo[1] - pad, hi[1] + pad)
+    def limits(self, rows):
+        return frame_limits(np.vstack([self.geometry(k).outline_points() for k in rows]))
 
     def scale(self, force_scale, limits) -> float:
         if force_scale is not None:

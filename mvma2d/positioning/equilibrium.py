@@ -32,7 +32,9 @@ from mvma2d.deck import units
 from mvma2d.deck.model import BODY_NAMES, JOINT_NAMES, Deck, Table
 from mvma2d.deck.validate import validate
 from mvma2d.errors import DeckError
+from mvma2d.io.cards import format_number
 from mvma2d.pack import pack
+from mvma2d.simulate import KernelRun, vehicle_history
 
 #: the 14 coordinates by name, in the core's order (mvma2d.core.layout)
 LINKS = BODY_NAMES + ("neck",)
@@ -214,8 +216,6 @@ class TimeZero:
         return self.deck
 
     def __call__(self, values: dict | None = None) -> Residuals:
-        from mvma2d.simulate import KernelRun, vehicle_history
-
         deck = self.posture(values)
         model = pack(deck)
         tc = model.time
@@ -258,8 +258,6 @@ def settle(evaluate: TimeZero, free, duration: float = 0.3) -> dict:
     Kinetic damping finds the rest position through dead zones (a shoulder inside its sinus
     circle, arms in free fall) where a gradient search sees nothing to follow.
     """
-    from mvma2d.simulate import KernelRun, vehicle_history
-
     deck = copy.deepcopy(evaluate.posture({}))
     deck.controls.end_time = deck.controls.start_time + duration * 1e3
     model = pack(deck)
@@ -428,8 +426,6 @@ def solve_equilibrium(deck: Deck, free=DEFAULT_FREE, *, vehicle: str = "still",
     solution = least_squares(fun, u0, bounds=(-bound, bound), diff_step=1e-3, max_nfev=max_evaluations)
     best = start + solution.x * scale
     if card_precision:
-        from mvma2d.io.cards import format_number
-
         best = np.array([float(format_number(v)) for v in best])
     after = evaluate(dict(zip(free, best)))
     out = copy.deepcopy(deck)
@@ -439,8 +435,6 @@ def solve_equilibrium(deck: Deck, free=DEFAULT_FREE, *, vehicle: str = "still",
         for joint, solved in zip(out.joints, evaluate.deck.joints):
             joint.natural_angle = solved.natural_angle
             if card_precision:
-                from mvma2d.io.cards import format_number
-
                 joint.natural_angle = float(format_number(joint.natural_angle))
     return Equilibrium(out, before, after, free, {n: (float(a), float(b)) for n, a, b in zip(free, start, best)},
                        solution)

@@ -66,7 +66,7 @@ def _distal_contacts(run: _Run, hip: np.ndarray, u: np.ndarray, cut: float) -> t
     return lower, femur
 
 
-def leg_loads(result) -> dict[str, np.ndarray]:
+def leg_loads(result, run: _Run | None = None) -> dict[str, np.ndarray]:
     """Femur and tibia section forces and the accelerations of the parts beyond the cuts, SI.
 
     Returns
@@ -75,9 +75,10 @@ def leg_loads(result) -> dict[str, np.ndarray]:
         ``femur force``, ``tibia force``: inertial (n, 2) [N]; ``femur axes``,
         ``tibia axes``: (u, n) pairs of (n, 2) unit vectors; ``femur
         acceleration`` (the femur piece's centre), ``tibia acceleration`` (the
-        lower leg's centre of mass): inertial (n, 2) [m/s^2]; at output steps.
+        lower leg's centre of mass): inertial (n, 2) [m/s^2]; at output steps. ``run``
+        is the caller's view of the result, when it has one.
     """
-    run = _Run(result, 40, False)
+    run = run or _Run(result, 40, False)
     pos, _, acc = run.points
     hip, knee = pos[:, cl.J_HIP], pos[:, cl.J_KNEE]
     u_femur, n_femur = _axes(hip, knee)
@@ -98,7 +99,7 @@ def leg_loads(result) -> dict[str, np.ndarray]:
     femur = tibia + piece_mass * (piece_acc - gravity) - femur_contacts
     return {"femur force": femur, "tibia force": tibia, "femur axes": (u_femur, n_femur),
             "tibia axes": (u_tibia, n_tibia), "femur acceleration": piece_acc,
-            "tibia acceleration": acc[:, cl.CM_LOWER_LEG], "run": run}
+            "tibia acceleration": acc[:, cl.CM_LOWER_LEG]}
 
 
 def femur_axial_load(result) -> tuple[np.ndarray, np.ndarray]:
@@ -119,8 +120,8 @@ def femur_and_tibia_loads(result, system: str, every_step: bool = False) -> pd.D
     """
     if every_step:
         raise ValueError("category 40 is tabulated at output steps only")
-    loads = leg_loads(result)
-    run = loads.pop("run")
+    run = _Run(result, 40, False)
+    loads = leg_loads(result, run)
     columns = []
     for part in ("femur", "tibia"):
         u, n = loads[f"{part} axes"]

@@ -9,7 +9,6 @@ import time
 from pathlib import Path
 
 import ipywidgets as w
-import numpy as np
 from matplotlib.figure import Figure
 
 from mvma2d.deck import units
@@ -101,10 +100,3 @@ class Editor:
         self.say(f"saved {written}")
         return written
 
-
-def fit(ax, points: np.ndarray, margin: float = 0.06) -> None:
-    """Equal-aspect limits around ``points`` (n, 2), z down."""
-    lo, hi = points.min(axis=0), points.max(axis=0)
-    pad = margin * float((hi - lo).max())
-    ax.set_xlim(lo[0] - pad, hi[0] + pad)
-    ax.set_ylim(hi[1] + pad, lo[1] - pad)

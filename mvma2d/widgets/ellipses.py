@@ -9,7 +9,7 @@ import ipywidgets as w
 from matplotlib.patches import Ellipse as EllipsePatch
 
 from mvma2d.deck.model import BODY_NAMES, Deck, Ellipse
-from mvma2d.widgets._base import Editor, fit
+from mvma2d.widgets._base import Editor
 
 #: the numeric fields an ellipse editor shows, with their card 220 meaning
 NUMBERS = ("x", "z", "semi_axis_along", "semi_axis_across")
@@ -135,15 +135,15 @@ class EllipseEditor(Editor):
 
     def draw(self, ax) -> None:
         from mvma2d.plot.printer_plot import deck_geometry
-        from mvma2d.plot.stick import draw_posture
+        from mvma2d.plot.stick import draw_posture, frame_limits
 
         if self.errors():
             raise ValueError("; ".join(self.errors()[:2]))
         geo = deck_geometry(self.deck)
-        draw_posture(ax, geo, label=self.length_label, title="from the input: selected ellipse in red")
+        draw_posture(ax, geo, label=self.length_label, title="from the input: selected ellipse in red",
+                     limits=frame_limits(geo.outline_points()))
         names = list(self.deck.ellipses)
         if self.selected in names:
             centre, along, across, angle = geo.ellipses[names.index(self.selected)]
             ax.add_patch(EllipsePatch(centre, 2 * along, 2 * across, angle=-math.degrees(angle), fill=False,
                                       color="tab:red", lw=2.5))
-        fit(ax, geo.outline_points())

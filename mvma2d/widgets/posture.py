@@ -5,12 +5,12 @@ from __future__ import annotations
 import time
 
 import ipywidgets as w
-import numpy as np
 
+from mvma2d.core import layout as L
 from mvma2d.deck import units
 from mvma2d.deck.model import Deck
 from mvma2d.plot.printer_plot import geometry
-from mvma2d.plot.stick import contact_arrows, draw_posture
+from mvma2d.plot.stick import contact_arrows, draw_posture, frame_limits
 from mvma2d.positioning.equilibrium import (
     COORDINATES,
     DEFAULT_FREE,
@@ -20,7 +20,7 @@ from mvma2d.positioning.equilibrium import (
     set_coordinate,
     solve_equilibrium,
 )
-from mvma2d.widgets._base import Editor, fit
+from mvma2d.widgets._base import Editor
 
 
 class PostureEditor(Editor):
@@ -92,14 +92,13 @@ class PostureEditor(Editor):
         metres = units.to_si("length", self.deck.controls.output_units or self.deck.controls.units)
         newtons = self.evaluate.force_unit
         vehicle = run.vehicle_half[0]
-        geo = geometry(model, run.rec_y[0, :14], vehicle, model.time.start, metres)
+        geo = geometry(model, run.rec_y[0, :L.NQ], vehicle, model.time.start, metres)
         arrows = contact_arrows(run.rec_contact[0], vehicle, metres, newtons)
-        points = geo.outline_points()
-        width = float(np.ptp(points[:, 0]))
+        limits = frame_limits(geo.outline_points())
+        width = limits[0][1] - limits[0][0]
         scale = 0.15 * width / self.residuals.weight if self.residuals.weight > 0 else 0.0
         draw_posture(ax, geo, arrows=arrows, force_scale=scale, label=self.length_label,
-                     title="time zero: contact forces in red")
-        fit(ax, points)
+                     title="time zero: contact forces in red", limits=limits)
 
     def _table_html(self) -> str:
         t = self.residuals.table()

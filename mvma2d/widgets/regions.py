@@ -7,7 +7,7 @@ import numpy as np
 
 from mvma2d.core import layout as L
 from mvma2d.deck.model import Deck
-from mvma2d.widgets._base import Editor, fit
+from mvma2d.widgets._base import Editor
 
 #: per-segment numbers the editor shows
 SEGMENT_NUMBERS = ("edge_constant", "penetration_limit")
@@ -251,7 +251,7 @@ class RegionEditor(Editor):
     def draw(self, ax) -> None:
         from mvma2d.pack import pack
         from mvma2d.plot.printer_plot import deck_geometry
-        from mvma2d.plot.stick import draw_posture, hatch_material_sides
+        from mvma2d.plot.stick import draw_posture, frame_limits, hatch_material_sides
 
         if self.errors():
             raise ValueError("; ".join(self.errors()[:2]))
@@ -263,12 +263,12 @@ class RegionEditor(Editor):
             names = list(self.deck.regions)
             selected = sum(len(self.deck.regions[n].segments) for n in names[:names.index(self.current[0])])
             selected += self.current[1]
-        draw_posture(ax, geo, label=self.length_label, title="material sides hatched; selected segment red")
-        points = geo.outline_points()
-        hatch_material_sides(ax, geo, self._sides, 0.03 * float(np.ptp(points[:, 0])), highlight=selected)
+        limits = frame_limits(geo.outline_points())
+        draw_posture(ax, geo, label=self.length_label, title="material sides hatched; selected segment red",
+                     limits=limits)
+        hatch_material_sides(ax, geo, self._sides, 0.03 * (limits[0][1] - limits[0][0]), highlight=selected)
         if selected is not None:
             ax.plot(*geo.segments[selected][1].T, "-", color="tab:red", lw=3)
-        fit(ax, points)
 
 
 def _number(text: str) -> bool:
