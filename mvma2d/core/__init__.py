@@ -31,3 +31,22 @@ def _drop_stale_cache() -> None:
 
 
 _drop_stale_cache()
+
+
+def kernel_names() -> set[str]:
+    """The qualified names of every compiled function of the core: its kernels and their helpers."""
+    import importlib
+    import pkgutil
+
+    import numba
+
+    from mvma2d.core import _jit
+
+    names = set()
+    for info in pkgutil.iter_modules(__path__):
+        module = importlib.import_module(f"{__name__}.{info.name}")
+        for obj in vars(module).values():
+            if isinstance(obj, numba.core.dispatcher.Dispatcher) and obj.py_func.__module__ == module.__name__:
+                names.add(f"{module.__name__}.{obj.py_func.__qualname__}")
+    names.update(f"{f.__module__}.{f.__qualname__}" for f in _jit.HELPERS)
+    return names

@@ -1,17 +1,36 @@
 """The one place where numba options are set for every kernel."""
 
 import numba
+from numba.extending import register_jitable
 
-# compiled once and cached on disk, no Python objects, no fast-math (the
-# validation tables need IEEE arithmetic)
-_OPTIONS = dict(cache=True, nogil=True, fastmath=False, error_model="numpy")
+# no Python objects, no fast-math (the validation tables need IEEE arithmetic),
+# no C callback wrapper (no kernel is passed as a first-class function)
+_OPTIONS = dict(nogil=True, fastmath=False, error_model="numpy", no_cfunc_wrapper=True)
 
-#: Decorator for kernels. They never allocate: they read and fill arrays that
-#: their caller owns, so they are compiled without numba's reference counting
-#: (``_nrt=False``). With it, every array argument and row view costs atomic
-#: increments and decrements, which took half the Runge-Kutta loop's time; a
-#: kernel that tries to allocate fails to compile.
-jit = numba.njit(**_OPTIONS, _nrt=False)
+#: Decorator for kernels, compiled once and cached on disk. They never
+#: allocate: they read and fill arrays that their caller owns, so they are
+#: compiled without numba's reference counting (``_nrt=False``). With it,
+#: every array argument and row view costs atomic increments and decrements,
+#: which took half the Runge-Kutta loop's time; a kernel that tries to
+#: allocate fails to compile.
+jit = numba.njit(**_OPTIONS, cache=True, _nrt=False)
 
 #: Decorator for the few wrappers that allocate scratch arrays for kernels.
-jit_allocating = numba.njit(**_OPTIONS)
+jit_allocating = numba.njit(**_OPTIONS, cache=True)
+
+#: Decorator for functions that only kernels call (never Python): the small
+#: helpers and the step loop's two 40-argument callees. A helper is compiled
+#: into its callers once for its argument types, with no Python entry point and
+#: no cache file of its own. A jitted callee instead compiles a specialization
+#: for every literal value a caller passes (kinematics alone asked for 35, one
+#: per point number), and a Python wrapper that unboxes every argument. Called
+#: from Python, a helper is the plain Python function.
+_register_helper = register_jitable(**_OPTIONS, _nrt=False)
+
+#: Every helper, so that the first run can count what it compiles.
+HELPERS: list = []
+
+
+def helper(function):
+    HELPERS.append(function)
+    return _register_helper(function)

@@ -50,7 +50,7 @@ is ``R + r - D`` and the force acts along the line of centres.
 
 import math
 
-from mvma2d.core._jit import jit
+from mvma2d.core._jit import helper, jit
 from mvma2d.core.tables import bracket
 from mvma2d.core.vehicle import FRAME_VEHICLE
 
@@ -221,7 +221,7 @@ def edge_factor(s, lam):
     return min(max(e, 0.0), 1.0)
 
 
-@jit
+@helper
 def _interpolate(motion, lo, hi, w, inv_dt, k):
     """Value and rate of column k between rows lo and hi (weight w of row hi)."""
     v0 = motion[lo, k]

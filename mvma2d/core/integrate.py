@@ -14,7 +14,7 @@ import numpy as np
 from mvma2d.core import interaction as ia
 from mvma2d.core import joints as jt
 from mvma2d.core import linkage as cl
-from mvma2d.core._jit import jit, jit_allocating
+from mvma2d.core._jit import helper, jit
 from mvma2d.core.layout import (
     E_CONTACT_FRICTION,
     E_FRICTION,
@@ -77,7 +77,7 @@ def _table(times, values, start, stop, t):
     return jt.muscle_activity(times[start:stop], values[start:stop], t)
 
 
-@jit
+@helper
 def derivatives(t, y, dy, lp, jrows, neck, shoulder, muscles, m_time, m_value, m_start,
                 reference, head, hf_time, hf_value, hf_start,
                 jstate, sstate, mstate, pos, jac, gam, M, Lf, h, Q, psi, psid, comp, elements, record,
@@ -180,7 +180,8 @@ def derivatives(t, y, dy, lp, jrows, neck, shoulder, muscles, m_time, m_value, m
     if head[HF_ON] != 0.0:
         fx = _table(hf_time, hf_value, hf_start[0], hf_start[1], t)
         fz = _table(hf_time, hf_value, hf_start[1], hf_start[2], t)
-        cl.point(cl.CM_HEAD, HEAD, head[HF_POINT_X], head[HF_POINT_Z], q, qd, pos, jac, gam, rp, Jp, gp)
+        # int(HEAD), not the literal: Python's calls of point and this one share one compiled point
+        cl.point(cl.CM_HEAD, int(HEAD), head[HF_POINT_X], head[HF_POINT_Z], q, qd, pos, jac, gam, rp, Jp, gp)
         if head[HF_FRAME] != 0.0:  # head axes i1 = -e(th1), k1 = -n(th1)
             c = math.cos(q[TH1])
             s = math.sin(q[TH1])
@@ -213,7 +214,7 @@ def derivatives(t, y, dy, lp, jrows, neck, shoulder, muscles, m_time, m_value, m
     return ST_OK, -1
 
 
-@jit
+@helper
 def update_path_state(t, dt, y, lp, jrows, shoulder, muscles, m_time, m_value, m_start, reference,
                       jstate, sstate, mstate, psi, psid, pos, jac, gam, vrow, vehicle, contact, contact_state,
                       material_state):
@@ -295,10 +296,11 @@ def _advance(first, last, t0, dt, output_every, y, lp, jrows, neck, shoulder, mu
             vrow = 2 * s + (1 if i < 2 else 2)  # vehicle rows are half steps apart
             for k in range(NY):
                 ys[k] = y[k] + frac * dt * kprev[k]
+            # bool(False), not the literal False: one compiled derivatives serves both calls
             code, detail = derivatives(t + frac * dt, ys, stages[i], lp, jrows, neck, shoulder, muscles,
                                        m_time, m_value, m_start, reference, head, hf_time, hf_value, hf_start,
                                        jstate, sstate, mstate, pos, jac, gam, M, Lf, h, Q, psi, psid, comp,
-                                       elements, False, rp, Jp, gp, vrow, vehicle, contact, contact_state,
+                                       elements, bool(False), rp, Jp, gp, vrow, vehicle, contact, contact_state,  # noqa: UP018
                                        material_state, contact_out)
             if code != ST_OK:
                 status[0], status[1], status[2] = code, s, detail
@@ -320,7 +322,6 @@ def _advance(first, last, t0, dt, output_every, y, lp, jrows, neck, shoulder, mu
     status[0] = ST_OK
 
 
-@jit_allocating
 def run(first, last, t0, dt, output_every, y, lp, jrows, neck, shoulder, muscles, m_time, m_value, m_start,
         reference, head, hf_time, hf_value, hf_start, jstate, sstate, mstate,
         rec_y, rec_qdd, rec_el, mu, status, vehicle, contact, contact_state, material_state, rec_contact):
@@ -338,6 +339,10 @@ def run(first, last, t0, dt, output_every, y, lp, jrows, neck, shoulder, muscles
     torso angles at every step. ``status`` (4,) receives (code,
     step reached, detail, whether that step was recorded); on failure ``y``
     holds the state that failed.
+
+    A plain Python wrapper: it allocates the scratch arrays and calls the
+    compiled step loop, so the whole program is compiled (and cached) once, for
+    the loop, rather than a second time for an allocating wrapper around it.
     """
     pos = np.empty((cl.NP, 2))
     jac = np.zeros((cl.NP, 2, NQ))

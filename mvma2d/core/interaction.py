@@ -338,8 +338,9 @@ def update_contacts(t, vrow, vehicle, q, qd, pos, jac, ellipses, segments, motio
     n = pairs.shape[0]
     place_segments(t, vrow, vehicle, segments, motion, motion_start, placed)
     for k in range(n):
+        # bool(False), not the literal False: one compiled _segment_geometry serves both callers
         d, px, pz, s, edge, tx, tz, nx, nz, rate, slide, th, gx, gz = _segment_geometry(
-            k, q, qd, pos, jac, ellipses, segments, placed, pairs, False)
+            k, q, qd, pos, jac, ellipses, segments, placed, pairs, bool(False))  # noqa: UP018
         e = pairs[k, 0]
         g = pairs[k, 1]
         cc.penetration_update(contact_state[:, CS_PENETRATION], k, d, edge, segments[g, SG_LIMIT])

@@ -19,7 +19,7 @@ import math
 
 import numpy as np
 
-from mvma2d.core._jit import jit, jit_allocating
+from mvma2d.core._jit import helper, jit, jit_allocating
 from mvma2d.core.layout import (
     LN,
     NQ,
@@ -91,7 +91,7 @@ for _p, _cols in enumerate(_COLUMN_LISTS):
     N_COLUMNS[_p] = len(_cols)
 
 
-@jit
+@helper
 def _copy(src, dst, pos, jac, gam):
     pos[dst, 0] = pos[src, 0]
     pos[dst, 1] = pos[src, 1]
@@ -103,7 +103,7 @@ def _copy(src, dst, pos, jac, gam):
         jac[dst, 1, k] = jac[src, 1, k]
 
 
-@jit
+@helper
 def _add(p, a, a_rate, a_col, kind, th_col, c, s, qd, pos, jac, gam):
     """Add ``a * u(q[th_col])`` to point ``p``; ``a_col >= 0`` when ``a`` is coordinate ``a_col``.
 
@@ -206,7 +206,7 @@ def kinematics(params, q, qd, pos, jac, gam):
     _add(CM_LOWER_ARM, params[P_ELBOW_TO_LOWER_ARM_CM], 0.0, -1, _E, TH8, c8, s8, qd, pos, jac, gam)
 
 
-@jit
+@helper
 def _add_axis(p, a, a_rate, a_col, kind, c, s, qd, pos, jac, gam):
     """Add a coordinate times an upper torso axis (i2 = -e(th2) or k2 = -n(th2)); c, s of th2."""
     # -a u(th2): a negative coefficient whose coordinate column carries -u
@@ -294,14 +294,13 @@ def gravity_forces(params, q, Q):
     jac = np.zeros((NP, 2, NQ))
     gam = np.empty((NP, 2))
     kinematics(params, q, np.zeros(NQ), pos, jac, gam)
-    add_gravity(params, jac, Q, True)
+    Q[:] = 0.0
+    add_gravity(params, jac, Q)
 
 
 @jit
-def add_gravity(params, jac, Q, overwrite=False):
-    """Add (or write) the gravity generalized forces given the point Jacobians."""
-    if overwrite:
-        Q[:] = 0.0
+def add_gravity(params, jac, Q):
+    """Add the gravity generalized forces given the point Jacobians."""
     g = params[P_GRAVITY]
     for p in range(N_MASS_POINTS):
         mg = point_mass(params, p) * g

@@ -1,9 +1,9 @@
 """Bisection in sorted tables, shared by the vehicle pulse, material curves and segment motions."""
 
-from mvma2d.core._jit import jit
+from mvma2d.core._jit import helper
 
 
-@jit
+@helper
 def bracket(xs, first, last, x):
     """The row ``lo`` in ``[first, last)`` with ``xs[lo] <= x < xs[lo + 1]``.
 

@@ -24,7 +24,7 @@ import math
 
 import numpy as np
 
-from mvma2d.core._jit import jit
+from mvma2d.core._jit import helper, jit
 from mvma2d.core.tables import bracket
 
 #: Columns of the ``out`` array of :func:`vehicle_motion`.
@@ -73,7 +73,7 @@ def table_value(time, values, t):
     return values[lo] + (values[hi] - values[lo]) * (t - time[lo]) / (time[hi] - time[lo])
 
 
-@jit
+@helper
 def _next_break(time, i, s):
     """Advance index `i` to the first table time after `s`; return it and that time."""
     n = time.shape[0]
