@@ -66,12 +66,13 @@ def cmd_run(args) -> int:
         return 1
     out = Path(args.out) if args.out else Path("results") / Path(args.deck).stem
     bar = None
-    if sys.stderr.isatty():
-        from tqdm.auto import tqdm
-
-        bar = tqdm(total=100, desc="simulating", unit="%", leave=False)
 
     def progress(fraction):
+        nonlocal bar
+        if bar is None and sys.stderr.isatty():  # made at the first step, after any compile's own bar
+            from tqdm.auto import tqdm
+
+            bar = tqdm(total=100, desc="simulating", unit="%", leave=False)
         if bar is not None:
             bar.n = round(100 * fraction)
             bar.refresh()
@@ -312,7 +313,10 @@ def main(argv=None) -> int:
     p.add_argument("--force", action="store_true", help="replace an existing output file")
     p.set_defaults(func=cmd_convert)
     args = parser.parse_args(argv)
-    return args.func(args)
+    from mvma2d.compile_notice import compile_notice
+
+    with compile_notice(sys.stderr):  # silent unless numba compiles (a first run on this machine)
+        return args.func(args)
 
 
 if __name__ == "__main__":
