@@ -44,7 +44,6 @@
 
 # %%
 import math
-import os
 import warnings
 from pathlib import Path
 
@@ -63,7 +62,7 @@ from mvma2d.plot import stick
 from mvma2d.plot.printer_plot import deck_geometry
 
 ROOT = next(p for p in [Path.cwd(), *Path.cwd().parents] if (p / "decks").is_dir())
-REFERENCE = Path(os.environ.get("MVMA2D_REFERENCE", ROOT.parent / "shared" / "reference"))
+REFERENCE = ROOT / "validation" / "reference"  # the tutorial's printed tables as CSV
 IN, LB = 0.0254, 4.4482216152605      # m per in, N per lb
 warnings.simplefilter("ignore", mvma2d.DeckWarning)
 deck = mvma2d.load_deck(ROOT / "decks" / "tutorial_example_2.dat")

@@ -27,7 +27,6 @@
 # validation notebook compares every printed table.
 
 # %%
-import os
 import warnings
 from pathlib import Path
 
@@ -46,7 +45,7 @@ from mvma2d.plot.printer_plot import printer_plot
 from mvma2d.results.tables import crash_pulse
 
 ROOT = next(p for p in [Path.cwd(), *Path.cwd().parents] if (p / "decks").is_dir())
-REFERENCE = Path(os.environ.get("MVMA2D_REFERENCE", ROOT.parent / "shared" / "reference"))
+REFERENCE = ROOT / "validation" / "reference"  # the tutorial's printed tables as CSV
 DECK = ROOT / "decks" / "tutorial_example_1.dat"
 warnings.simplefilter("ignore", mvma2d.DeckWarning)
 

@@ -53,12 +53,11 @@ from mvma2d.results.tables import crash_pulse
 
 ROOT = next(p for p in [Path.cwd(), *Path.cwd().parents] if (p / "decks").is_dir())
 sys.path.insert(0, str(ROOT))
-from tests.conftest import reference_dir  # noqa: E402
+from tests.conftest import REFERENCE  # noqa: E402
 from tests.validation import test_figure_13_18_vehicle_response as t1318  # noqa: E402
 from tests.validation import test_figure_13_22_hip_cushion_contact as t1322  # noqa: E402
 from tests.validation.test_slide_13_6_crash_pulse import SLIDE_13_6  # noqa: E402
 
-REFERENCE = reference_dir()
 LB, IN = 4.4482216152605, 0.0254
 warnings.simplefilter("ignore", mvma2d.DeckWarning)
 example1 = mvma2d.load_deck(ROOT / "decks" / "tutorial_example_1.dat")

@@ -1,26 +1,18 @@
-"""Shared fixtures: paths to the project's decks and the tutorial's reference tables."""
+"""Shared fixtures: paths to the project's decks and the tutorial's printed tables."""
 
-import os
 from pathlib import Path
 
 import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
 DECKS = ROOT / "decks"
-
-
-def reference_dir() -> Path:
-    """The tutorial's extracted tables: $MVMA2D_REFERENCE or ../shared/reference beside the checkout."""
-    env = os.environ.get("MVMA2D_REFERENCE")
-    return Path(env) if env else ROOT.parent / "shared" / "reference"
+#: the tutorial's printed tables transcribed to CSV (validation/reference/README.md)
+REFERENCE = ROOT / "validation" / "reference"
 
 
 @pytest.fixture
 def reference():
-    path = reference_dir()
-    if not path.is_dir():
-        pytest.skip(f"tutorial reference tables not found at {path} (set MVMA2D_REFERENCE)")
-    return path
+    return REFERENCE
 
 
 def without_contacts(deck):

@@ -6,7 +6,6 @@ cells whose printed value is an OCR misreading (see the reference README).
 
 from __future__ import annotations
 
-import os
 import warnings
 from pathlib import Path
 
@@ -15,7 +14,7 @@ import pandas as pd
 import mvma2d
 
 ROOT = Path(__file__).resolve().parents[1]
-REFERENCE = Path(os.environ.get("MVMA2D_REFERENCE", ROOT.parent / "shared" / "reference"))
+REFERENCE = ROOT / "validation" / "reference"
 COLUMNS = {"x_disp_in": "horizontal displacement [in]", "x_vel_mph": "horizontal velocity [mph]",
            "x_accel_g": "horizontal acceleration [g]"}
 OCR = {(5.0, "x_vel_mph"), (10.0, "x_accel_g"), (30.0, "x_vel_mph"), (45.0, "x_accel_g"), (85.0, "x_accel_g")}

@@ -163,17 +163,20 @@ def test_cards_reference_covers_every_card_the_tutorial_mentions(reference):
     """Figure 1-25 (cards referenced by modules) and Figure 13-1 (data subsets)."""
     import re
 
-    text = (reference / "mvma2d_tutorial_audio_visual_program.txt").read_text()
-    block = text[text.index("DATA CARDS REFERENCED BY MODULES"):text.index("FIGURE 1-25")]
-    subsets = text[text.index("DATA SUBSET\tCARD NUMBERS"):text.index("FIGURE 13-1 ")]
+    import pandas as pd
+
+    chunks = list(pd.read_csv(reference / "figure_1_25_cards_by_module.csv", dtype=str)["cards"])
+    chunks += list(pd.read_csv(reference / "figure_13_1_data_subsets.csv", dtype=str)["cards"])
     numbers = set()
-    for chunk in (block, subsets):
+    for chunk in chunks:
+        if chunk == "100, 200, ..., 900":  # the title cards of Figure 13-1
+            numbers.update(range(100, 1000, 100))
+            continue
         for a, b in re.findall(r"\b(\d{3,4})(?:\s*-\s*(\d{3,4}))?\b", chunk):
             lo, hi = int(a), int(b or a)
             if hi - lo > 100:
                 continue  # "1100 - 1401": a group of Figure 13-1, its cards listed in Figure 1-25
-            step = 100 if lo % 100 == 0 and hi % 100 == 0 and hi - lo >= 100 and lo < 1000 else 1
-            numbers.update(range(lo, hi + 1, step))
+            numbers.update(range(lo, hi + 1))
     numbers = {n for n in numbers if 100 <= n <= 1600}
     assert len(numbers) > 120
     missing = sorted(n for n in numbers if n not in LAYOUTS)

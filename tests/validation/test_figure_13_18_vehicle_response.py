@@ -1,7 +1,7 @@
 """Figure 13-18: Tutorial Example 1's vehicle response, every printed row.
 
 Reference values are read from the tutorial's table as extracted (uncorrected)
-in ../shared/reference/example1_vehicle_response.csv.
+in validation/reference/example1_vehicle_response.csv.
 
 Tolerances. The table prints two decimals, so a cell carries up to +-0.005 of
 rounding. Our vehicle motion integrates the piecewise-linear pulse exactly
@@ -20,7 +20,7 @@ import mvma2d
 from tests.conftest import DECKS
 
 #: Printed cells that disagree with the exact integral by one misread digit
-#: (reference README; OCR confuses 8 and 0, 3 and 1, 5 and 6): time [ms] ->
+#: (validation/reference/README.md; OCR confuses 8 and 0, 3 and 1, 5 and 6): time [ms] ->
 #: (column, printed, corrected).
 OCR_DAMAGED = {
     5.0: ("x_vel_mph", 28.09, 28.89),
