@@ -8,7 +8,7 @@ PostureEditor's figure, types a new lower torso angle into its slider's readout
 redrawn. Writes before.png and after.png (whole-page screenshots) into OUT_DIR
 (default browser_check/, refused if it exists) and prints the times.
 
-Needs: ``pip install voila playwright`` and ``apt-get install chromium``; it is a
+Needs: ``pip install -e ".[browser]"`` and ``apt-get install chromium``; it is a
 manual check, not part of the test suite.
 """
 
