@@ -9,7 +9,6 @@ from pathlib import Path
 
 import numpy as np
 
-MANIFEST = ".mvma2d-files"
 STEP_CATEGORIES = {1, 6}  # recorded at every integration step: figures draw them that finely
 #: categories drawn as figures by `run` (every category is written as CSV)
 FIGURE_CATEGORIES = (1, 10, 15, 46, 47, 48, 49)
@@ -34,37 +33,23 @@ def _load(path):
     return deck
 
 
-def prepare_folder(folder: Path, names: list[str], force: bool) -> None:
-    """Make ``folder`` ready for ``names``: refuse if it holds files mvma2d did not write.
-
-    The manifest file lists what an earlier run wrote; those files may be
-    replaced, and ones this run no longer writes are removed. Anything else
-    stops the run unless ``force`` is given (and is then left untouched).
-    """
-    folder.mkdir(parents=True, exist_ok=True)
-    manifest = folder / MANIFEST
-    ours = set(manifest.read_text().split()) if manifest.exists() else set()
-    foreign = sorted(p.name for p in folder.iterdir() if p.name != MANIFEST and p.name not in ours)
-    if foreign and not force:
-        shown = ", ".join(foreign[:5]) + (" ..." if len(foreign) > 5 else "")
-        raise FileExistsError(
-            f"{folder} holds files mvma2d did not write ({shown}); choose another folder with --out, "
-            "or pass --force to write beside them (they are left untouched)")
-    for name in ours - set(names) - set(foreign):
-        (folder / name).unlink(missing_ok=True)
-    manifest.write_text("\n".join(sorted(names)) + "\n")
-
-
 def cmd_run(args) -> int:
     import matplotlib
 
     matplotlib.use("Agg")  # files only: no display needed, none opened
     import mvma2d
+    from mvma2d.output_folder import FolderError, check_folder
 
     deck = _load(args.deck)
     if deck is None:
         return 1
     out = Path(args.out) if args.out else Path("results") / Path(args.deck).stem
+    try:  # before simulating: a folder that cannot take the results should not cost a run
+        for note in check_folder(out, possible_names(args.gif), args.force):
+            print(note, file=sys.stderr)
+    except FolderError as exc:
+        print(exc, file=sys.stderr)
+        return 1
     bar = None
 
     def progress(fraction):
@@ -90,48 +75,73 @@ def cmd_run(args) -> int:
     return write_outputs(result, out, args.force, args.deck, args.gif)
 
 
-def write_outputs(result, out: Path, force: bool, source, gif: bool = False) -> int:
-    """Every output of a result into ``out``: CSV tables, figures, printer plots, printout, summary,
-    the result, and with ``gif`` an animation."""
-    from mvma2d.plot.histories import plot_category
+#: files every run writes besides the category tables and figures
+FIXED_NAMES = ("stick_figures.png", "45_printer_plots.txt", "printout.txt", "summary.txt", "result.npz")
+
+
+def output_names(result, gif: bool) -> list[str]:
+    """The files a run writes for this result."""
     from mvma2d.results import categories
 
-    csv_names = [f"{categories.slug(n)}.csv" for n in result.categories]
     drawn = [n for n in FIGURE_CATEGORIES if n in result.categories]
-    fig_names = [f"{categories.slug(n)}.png" for n in drawn]
-    names = csv_names + fig_names + ["stick_figures.png", "45_printer_plots.txt", "printout.txt", "summary.txt",
-                                     "result.npz"] + ["animation.gif"] * gif
+    return ([f"{categories.slug(n)}.csv" for n in result.categories] + [f"{categories.slug(n)}.png" for n in drawn]
+            + list(FIXED_NAMES) + ["animation.gif"] * gif)
+
+
+def possible_names(gif: bool) -> list[str]:
+    """Every file a run may write, whatever its categories: what the folder is checked for before a run."""
+    from mvma2d.results import categories
+
+    return ([f"{categories.slug(n)}.csv" for n in categories.TITLES]
+            + [f"{categories.slug(n)}.png" for n in FIGURE_CATEGORIES] + list(FIXED_NAMES) + ["animation.gif"] * gif)
+
+
+def write_outputs(result, out: Path, force: bool, source, gif: bool = False) -> int:
+    """Every output of a result into ``out``: CSV tables, figures, printer plots, printout, summary,
+    the result, and with ``gif`` an animation. Written into a staging folder and moved into place
+    when all are written (``mvma2d.output_folder``)."""
+    from mvma2d.output_folder import FolderError, staged
+
+    names = output_names(result, gif)
     try:
-        prepare_folder(out, names, force)
-    except FileExistsError as exc:
+        with staged(out, names, force) as staging:
+            _write_files(result, staging, source, gif)
+    except FolderError as exc:
         print(exc, file=sys.stderr)
         return 1
-    result.to_csv(out)
-    for n, fig_name in zip(drawn, fig_names):
-        fig = plot_category(result, n, every_step=n in STEP_CATEGORIES)
-        fig.savefig(out / fig_name, dpi=120)
-    from mvma2d.plot.stick import frame_sequence
-
-    times = result.time[np.linspace(0, len(result.time) - 1, 5).round().astype(int)] * 1e3
-    frame_sequence(result, list(times)).savefig(out / "stick_figures.png", dpi=100)
-    if gif:
-        from mvma2d.plot.stick import save_gif
-
-        save_gif(result, out / "animation.gif")
-    from mvma2d.plot.printer_plot import printer_plot_text
-
-    (out / "45_printer_plots.txt").write_text(printer_plot_text(result), encoding="utf-8")
-    from mvma2d.printout import printout
-
-    (out / "printout.txt").write_text(printout(result), encoding="utf-8")
-    result.save(out / "result.npz")
-    (out / "summary.txt").write_text(summary(result, source), encoding="utf-8")
-    import matplotlib.pyplot as plt
-
-    plt.close("all")
     print(summary(result, source), end="")
     print(f"wrote {len(names)} files to {out}/")
     return 0 if result.completed else 1
+
+
+def _write_files(result, folder: Path, source, gif: bool) -> None:
+    from mvma2d.plot.histories import plot_category
+    from mvma2d.results import categories
+
+    result.to_csv(folder)
+    for n in FIGURE_CATEGORIES:
+        if n in result.categories:
+            fig = plot_category(result, n, every_step=n in STEP_CATEGORIES)
+            fig.savefig(folder / f"{categories.slug(n)}.png", dpi=120)
+    from mvma2d.plot.stick import frame_sequence
+
+    times = result.time[np.linspace(0, len(result.time) - 1, 5).round().astype(int)] * 1e3
+    frame_sequence(result, list(times)).savefig(folder / "stick_figures.png", dpi=100)
+    if gif:
+        from mvma2d.plot.stick import save_gif
+
+        save_gif(result, folder / "animation.gif")
+    from mvma2d.plot.printer_plot import printer_plot_text
+
+    (folder / "45_printer_plots.txt").write_text(printer_plot_text(result), encoding="utf-8")
+    from mvma2d.printout import printout
+
+    (folder / "printout.txt").write_text(printout(result), encoding="utf-8")
+    result.save(folder / "result.npz")
+    (folder / "summary.txt").write_text(summary(result, source), encoding="utf-8")
+    import matplotlib.pyplot as plt
+
+    plt.close("all")
 
 
 def cmd_report(args) -> int:

@@ -3,7 +3,8 @@
 import pandas as pd
 import pytest
 
-from mvma2d.cli import MANIFEST, main
+from mvma2d.cli import main
+from mvma2d.output_folder import MANIFEST
 from tests.conftest import DECKS
 
 EXAMPLE_1 = str(DECKS / "tutorial_example_1.dat")
