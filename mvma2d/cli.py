@@ -163,11 +163,10 @@ def cmd_report(args) -> int:
     source = args.result
     if args.output_deck:
         path = Path(args.output_deck)
-        try:
-            read = read_cards(path.read_text(encoding="utf-8"), str(path))
-        except OSError as exc:
-            print(f"{path}: {exc}", file=sys.stderr)
+        text = _read_text(path)
+        if text is None:
             return 1
+        read = read_cards(text, str(path))
         inputs = sorted(n for n in read.present if n < 1000)
         if inputs:
             print(f"{path}: an output deck holds cards 1000-1600 only; it has input cards {inputs[:5]}",
@@ -237,14 +236,18 @@ def summary(result, deck_path) -> str:
 
 
 def _read_text(path: Path) -> str | None:
+    from mvma2d import DeckError
+    from mvma2d.io.decks import read_deck_text
+
     try:
-        return path.read_text(encoding="utf-8", errors="replace")
-    except OSError as exc:
-        print(f"{path}: cannot read the deck: {exc.strerror}", file=sys.stderr)
+        return read_deck_text(path)
+    except DeckError as exc:
+        print(exc, file=sys.stderr)
         return None
 
 
 def cmd_check(args) -> int:
+    from mvma2d import DeckError
     from mvma2d.io.decks import parse_deck
 
     path = Path(args.deck)
@@ -252,8 +255,10 @@ def cmd_check(args) -> int:
     if text is None:
         return 1
     _, issues = parse_deck(text, str(path))
-    for issue in issues:
+    for issue in issues[:DeckError.SHOWN]:
         print(issue)
+    if len(issues) > DeckError.SHOWN:
+        print(f"... and {len(issues) - DeckError.SHOWN} more")
     errors = sum(i.severity == "error" for i in issues)
     warns = len(issues) - errors
     print(f"{path}: {errors} error{'s' * (errors != 1)}, {warns} warning{'s' * (warns != 1)}")
@@ -296,7 +301,10 @@ def cmd_convert(args) -> int:
 
 
 def main(argv=None) -> int:
+    from mvma2d import __version__
+
     parser = argparse.ArgumentParser(prog="mvma2d", description="MVMA 2-D crash victim simulator")
+    parser.add_argument("--version", action="version", version=f"mvma2d {__version__}")
     sub = parser.add_subparsers(dest="command", required=True)
     p = sub.add_parser("run", help="simulate a deck; write CSV tables, figures and a summary")
     p.add_argument("deck")

@@ -46,8 +46,12 @@ class DeckError(ValueError):
     """A deck that cannot be read or is not a valid simulation input.
 
     ``issues`` lists every error found (not only the first); ``str()`` shows
-    them one per line.
+    them one per line, the first :data:`SHOWN` of them and a count of the rest
+    (a garbage file can hold tens of thousands).
     """
+
+    #: how many issues ``str()`` shows
+    SHOWN = 50
 
     def __init__(self, issues: list[DeckIssue] | DeckIssue | str):
         if isinstance(issues, str):
@@ -55,7 +59,10 @@ class DeckError(ValueError):
         elif isinstance(issues, DeckIssue):
             issues = [issues]
         self.issues = list(issues)
-        super().__init__("\n".join(str(i) for i in self.issues))
+        lines = [str(i) for i in self.issues[:self.SHOWN]]
+        if len(self.issues) > self.SHOWN:
+            lines.append(f"... and {len(self.issues) - self.SHOWN} more errors")
+        super().__init__("\n".join(lines))
 
 
 class SimulationError(RuntimeError):

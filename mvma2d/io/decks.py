@@ -40,6 +40,29 @@ def parse_deck(text: str, file: str | None = None) -> tuple[Deck, list[DeckIssue
     return read.deck, issues
 
 
+def read_deck_text(path) -> str:
+    """A deck file's text: UTF-8 (or ASCII), a byte-order mark allowed.
+
+    Raises
+    ------
+    DeckError
+        If the file cannot be read, is UTF-16 or UTF-32 text (a Windows editor's
+        "Unicode"), or holds NUL bytes (a binary file, not a deck).
+    """
+    path = Path(path)
+    try:
+        data = path.read_bytes()
+    except OSError as exc:
+        raise DeckError(DeckIssue(f"cannot read the deck: {exc.strerror}", str(path))) from None
+    if data.startswith((b"\xff\xfe", b"\xfe\xff")) or (len(data) > 1 and data[1:2] == b"\0" and data[:1] != b"\0"):
+        raise DeckError(DeckIssue("the file is UTF-16 (or UTF-32) text: save it as UTF-8 or ASCII", str(path)))
+    nul = data.find(b"\0")
+    if nul >= 0:
+        raise DeckError(DeckIssue(f"the file holds NUL bytes (the first at byte {nul}): a binary file, "
+                                  "not a card or TOML deck", str(path)))
+    return data.decode("utf-8-sig", errors="replace")
+
+
 def load_deck(path) -> Deck:
     """Read a card deck or a TOML deck (told apart by content) and check it.
 
@@ -58,11 +81,7 @@ def load_deck(path) -> Deck:
         where the input allows. Warnings are issued as :class:`DeckWarning`.
     """
     path = Path(path)
-    try:
-        text = path.read_text(encoding="utf-8", errors="replace")
-    except OSError as exc:
-        raise DeckError(DeckIssue(f"cannot read the deck: {exc.strerror}", str(path))) from None
-    deck, issues = parse_deck(text, str(path))
+    deck, issues = parse_deck(read_deck_text(path), str(path))
     errors = [i for i in issues if i.severity == "error"]
     if errors:
         raise DeckError(errors)
