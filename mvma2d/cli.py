@@ -9,6 +9,8 @@ from pathlib import Path
 
 import numpy as np
 
+#: exit status after Ctrl-C (128 + SIGINT, as shells report it)
+INTERRUPTED = 130
 STEP_CATEGORIES = {1, 6}  # recorded at every integration step: figures draw them that finely
 #: categories drawn as figures by `run` (every category is written as CSV)
 FIGURE_CATEGORIES = (1, 10, 15, 46, 47, 48, 49)
@@ -62,17 +64,19 @@ def cmd_run(args) -> int:
             bar.n = round(100 * fraction)
             bar.refresh()
 
+    interrupted = False
     try:
         result = mvma2d.simulate(deck, progress=progress)
     except mvma2d.SimulationError as exc:
         print(f"simulation stopped: {exc}", file=sys.stderr)
-        result = exc.result
+        result, interrupted = exc.result, exc.interrupted
     finally:
         if bar is not None:
             bar.close()
     if result is None:
         return 1
-    return write_outputs(result, out, args.force, args.deck, args.gif)
+    code = write_outputs(result, out, args.force, args.deck, args.gif)
+    return INTERRUPTED if interrupted else code
 
 
 #: files every run writes besides the category tables and figures
@@ -333,8 +337,12 @@ def main(argv=None) -> int:
     args = parser.parse_args(argv)
     from mvma2d.compile_notice import compile_notice
 
-    with compile_notice(sys.stderr):  # silent unless numba compiles (a first run on this machine)
-        return args.func(args)
+    try:
+        with compile_notice(sys.stderr):  # silent unless numba compiles (a first run on this machine)
+            return args.func(args)
+    except KeyboardInterrupt:  # a results folder keeps its earlier files (mvma2d.output_folder)
+        print("mvma2d: interrupted (Ctrl-C); nothing more was written", file=sys.stderr)
+        return INTERRUPTED
 
 
 if __name__ == "__main__":

@@ -68,11 +68,14 @@ class DeckError(ValueError):
 class SimulationError(RuntimeError):
     """A simulation that stopped: says when, which quantity and the likely cause.
 
-    ``result`` holds what was computed up to the stop (a :class:`mvma2d.Result`).
+    ``result`` holds what was computed up to the stop (a :class:`mvma2d.Result`);
+    ``interrupted`` is True when the user stopped the run (Ctrl-C).
     """
 
     def __init__(self, message: str, *, time_ms: float | None = None,
-                 quantity: str | None = None, cause: str | None = None, result=None):
+                 quantity: str | None = None, cause: str | None = None, result=None,
+                 interrupted: bool = False):
+        self.interrupted = interrupted
         self.time_ms = time_ms
         self.quantity = quantity
         self.cause = cause

@@ -154,8 +154,9 @@ def simulate(deck: Deck, *, progress: Callable[[float], None] | None = None) -> 
     DeckError
         If the deck has errors.
     SimulationError
-        If the run stops early (diverges or exceeds the execution time limit of
-        card 102 field 9); its ``result`` keeps what was computed up to then.
+        If the run stops early (diverges, exceeds the execution time limit of
+        card 102 field 9, or is interrupted with Ctrl-C: ``interrupted``); its
+        ``result`` keeps what was computed up to then.
 
     Notes
     -----
@@ -193,17 +194,22 @@ def simulate(deck: Deck, *, progress: Callable[[float], None] | None = None) -> 
     start = _time.perf_counter()
     first = 0
     message = ""
-    while first <= tc.n_steps:
-        last = min(first + CHUNK, tc.n_steps + 1)
-        run.advance(first, last)
-        if status[0] != L.ST_OK:
-            break
-        first = last
-        if progress is not None:
-            progress(min(1.0, first / (tc.n_steps + 1)))
-        if limit and _time.perf_counter() - start > limit and first <= tc.n_steps:
-            message = f"the execution time limit of {limit:g} s (card 102 field 9) was reached"
-            break
+    interrupted = False
+    try:
+        while first <= tc.n_steps:
+            last = min(first + CHUNK, tc.n_steps + 1)
+            run.advance(first, last)
+            if status[0] != L.ST_OK:
+                break
+            first = last
+            if progress is not None:
+                progress(min(1.0, first / (tc.n_steps + 1)))
+            if limit and _time.perf_counter() - start > limit and first <= tc.n_steps:
+                message = f"the execution time limit of {limit:g} s (card 102 field 9) was reached"
+                break
+    except KeyboardInterrupt:  # the kernel finishes its chunk first: the arrays hold whole steps
+        interrupted = True
+        message = "interrupted (Ctrl-C)"
     wall = _time.perf_counter() - start
     failed = status[0] != L.ST_OK or bool(message)
     at = int(status[1]) if failed else tc.n_steps       # the step reached (or that failed)
@@ -219,7 +225,9 @@ def simulate(deck: Deck, *, progress: Callable[[float], None] | None = None) -> 
                     meta={"compile_time": compile_time})
     if failed:
         t_ms = times[at] * 1e3
-        if message:
+        if interrupted:
+            what, quantity, cause = message, None, None
+        elif message:
             what, quantity, cause = message, None, "a long run or a too small integration step"
         else:
             what, cause = _CAUSES[int(status[0])]
@@ -229,7 +237,8 @@ def simulate(deck: Deck, *, progress: Callable[[float], None] | None = None) -> 
                 quantity += " rate"
         result.completed = False
         result.message = f"{what} at {t_ms:.4g} ms"
-        raise SimulationError(what, time_ms=t_ms, quantity=quantity, cause=cause, result=result)
+        raise SimulationError(what, time_ms=t_ms, quantity=quantity, cause=cause, result=result,
+                              interrupted=interrupted)
     if not np.isfinite(vehicle).all():
         k = int(np.argmax(~np.isfinite(vehicle).all(axis=1)))
         result.completed = False

@@ -277,6 +277,12 @@ def _cumulative_clip(t, a, w):
     return float(levels[lo] + (above - w) / (above - below) * (levels[hi] - levels[lo]))
 
 
+def covers_duration(t, duration: float = THREE_MS) -> bool:
+    """Whether the sample times ``t`` [s] span at least ``duration`` [s] (a rounding error short counts)."""
+    t = np.asarray(t, dtype=float)
+    return t.size > 1 and t[-1] - t[0] >= duration * (1.0 - _WINDOW_SLACK)
+
+
 def three_ms(t, a, method: str = "cumulative", duration: float = THREE_MS) -> float:
     """Chest "3 ms" acceleration of a history.
 
@@ -318,7 +324,7 @@ def three_ms(t, a, method: str = "cumulative", duration: float = THREE_MS) -> fl
     duration = float(duration)
     if not (np.isfinite(duration) and duration > 0):
         raise ValueError(f"duration: expected a positive duration [s], got {duration}")
-    if t[-1] - t[0] < duration * (1.0 - _WINDOW_SLACK):
+    if not covers_duration(t, duration):
         raise ValueError(f"t: the record spans {t[-1] - t[0]} s, shorter than duration {duration} s")
     w = min(duration, t[-1] - t[0])
     if method == "cumulative":

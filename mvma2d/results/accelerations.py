@@ -20,7 +20,7 @@ import pandas as pd
 
 from mvma2d.core import layout as L
 from mvma2d.post.filters import martin_graham
-from mvma2d.post.injury import hic, severity_index, three_ms
+from mvma2d.post.injury import covers_duration, hic, severity_index, three_ms
 from mvma2d.results.tables import edit_accelerations, time_ms
 
 #: (name, MU column of the x acceleration, MU column of the body angle)
@@ -127,8 +127,10 @@ def _severity_rows(result, values) -> pd.DataFrame:
     rows.append(("head severity index", severity_index(t, head), np.nan, np.nan))
     for c, what in enumerate(("frontal (A-P)", "vertical (S-I)", "resultant")):   # Figure 12-9 items 12-14
         rows.append((f"chest {what} severity index", severity_index(t, values["chest"][:, c] / g), np.nan, np.nan))
-    rows.append(("chest 3 ms average [g]", three_ms(t, chest, method="average"), np.nan, np.nan))
-    rows.append(("chest 3 ms clip [g]", three_ms(t, chest, method="cumulative"), np.nan, np.nan))
+    for label, method in (("average", "average"), ("clip", "cumulative")):
+        # a run stopped within its first 3 ms has no 3 ms interval: the measure is undefined, not an error
+        value = three_ms(t, chest, method=method) if covers_duration(t) else np.nan
+        rows.append((f"chest 3 ms {label} [g]", value, np.nan, np.nan))
     return pd.DataFrame(rows, columns=["measure", "value", "t1 [ms]", "t2 [ms]"])
 
 
