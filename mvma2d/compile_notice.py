@@ -1,6 +1,6 @@
 """The first run's compile, said aloud: numba compiles the kernels once per machine.
 
-A first ``mvma2d run`` spends most of a minute compiling before it simulates
+A first ``mvma2d run`` spends about a minute compiling before it simulates
 anything; later runs load the kernels from numba's cache in about a second.
 :func:`compile_notice` listens to numba's compile events: at the first one it
 says what is happening and how long it takes, then counts the kernels as they
@@ -18,7 +18,7 @@ from typing import TextIO
 from numba.core import event
 
 #: measured by validation/performance.py on the project's 2-core machine (empty cache)
-EXPECTED = "about 45 s on a 2-core machine"
+EXPECTED = "about a minute on a 2-core machine"
 
 
 class _Listener(event.Listener):

@@ -7,6 +7,7 @@ import subprocess
 import sys
 import warnings
 
+import numba
 import numpy as np
 
 import mvma2d
@@ -17,12 +18,12 @@ from tests.conftest import DECKS, ROOT
 
 
 def test_a_compile_is_announced_before_it_starts_and_counted():
-    # a kernel not yet compiled for these argument types (float32 parameters)
-    params = np.ones(40, dtype=np.float32)
+    # a kernel compiled afresh: a new uncached dispatcher of point_mass, as an empty cache has
+    uncached = numba.njit(cache=False)(cl.point_mass.py_func)
     stream = io.StringIO()
     with compile_notice(stream) as listener:
         assert stream.getvalue() == ""
-        cl.point_mass(params, 3)
+        uncached(np.ones(40), 3)
     said = stream.getvalue().splitlines()
     assert said[0].startswith("compiling mvma2d's kernels for this machine, once (about")
     assert "mvma2d.core.linkage.point_mass" in listener.done

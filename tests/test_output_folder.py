@@ -7,7 +7,7 @@ import pytest
 
 import mvma2d
 from mvma2d import output_folder as of
-from mvma2d.cli import main
+from mvma2d.cli import INTERRUPTED, main
 from tests.conftest import DECKS
 
 EXAMPLE_1 = str(DECKS / "tutorial_example_1.dat")
@@ -101,8 +101,7 @@ def test_a_run_killed_while_writing_result_npz_leaves_no_truncated_result(tmp_pa
         raise KeyboardInterrupt
 
     monkeypatch.setattr(mvma2d.Result, "save", killed)
-    with pytest.raises(KeyboardInterrupt):
-        main(["run", EXAMPLE_1, "--out", str(out)])
+    assert main(["run", EXAMPLE_1, "--out", str(out)]) == INTERRUPTED
     assert _files(out) == before
     mvma2d.load_result(out / "result.npz")
 

@@ -1,8 +1,11 @@
-"""Speed figures for the notes and the README: ``python validation/performance.py``.
+"""Speed figures for the notes and the README: ``python validation/performance.py [--baseline REV]``.
 
 Prints best-of-N wall times after compilation, and the first-call cost of the
-kernels with an empty and with a warm numba cache (each in a fresh process).
-The machine is shared and has two cores: run it on a quiet machine.
+kernels with an empty and with a warm numba cache (each in a fresh process),
+for ``simulate`` and for the whole ``mvma2d run`` of Example 1. With
+``--baseline REV`` the cold and warm first calls are measured for that commit
+too (checked out into a temporary git worktree), before and after side by
+side. The machine is shared and has two cores: run it on a quiet machine.
 """
 
 from __future__ import annotations
@@ -71,17 +74,45 @@ def convergence(deck):
               f"  {head[j]:7.2f} ({r.step_time[j] * 1e3:g})")
 
 
-def first_call(cache_dir: str) -> float:
-    """Seconds for the first simulate() in a fresh process using this numba cache folder."""
+def first_call(cache_dir: str, tree: Path = ROOT) -> float:
+    """Seconds for the first simulate() in a fresh process using this numba cache folder
+    (and the package in ``tree``)."""
     code = ("import time, warnings; warnings.simplefilter('ignore'); import mvma2d; "
             f"d = mvma2d.load_deck({str(EXAMPLE_1)!r}); t = time.perf_counter(); mvma2d.simulate(d); "
-            "print(time.perf_counter() - t)")
-    env = dict(os.environ, NUMBA_CACHE_DIR=cache_dir)
-    out = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True, check=True)
-    return float(out.stdout.strip().splitlines()[-1])
+            "print(time.perf_counter() - t); print(mvma2d.__file__)")
+    env = dict(os.environ, NUMBA_CACHE_DIR=cache_dir, PYTHONPATH=str(tree))
+    out = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True, check=True,
+                         cwd=tree)
+    seconds, package = out.stdout.strip().splitlines()[-2:]
+    if not Path(package).resolve().is_relative_to(tree.resolve()):
+        raise RuntimeError(f"measured {package}, not the package in {tree}")
+    return float(seconds)
 
 
-def main():
+def cli_run(cache_dir: str) -> float:
+    """Seconds for ``python -m mvma2d run`` of Example 1 in a fresh process (import to last file written)."""
+    with tempfile.TemporaryDirectory() as out:
+        env = dict(os.environ, NUMBA_CACHE_DIR=cache_dir)
+        start = time.perf_counter()
+        subprocess.run([sys.executable, "-m", "mvma2d", "run", str(EXAMPLE_1), "--out", out + "/ex1"], env=env,
+                       capture_output=True, text=True, check=True)
+        return time.perf_counter() - start
+
+
+def baseline_first_calls(rev: str) -> tuple[float, float]:
+    """Cold and warm first simulate() of commit ``rev``, from a temporary worktree."""
+    with tempfile.TemporaryDirectory() as folder:
+        tree = Path(folder) / "tree"
+        subprocess.run(["git", "worktree", "add", "--detach", str(tree), rev], cwd=ROOT, check=True,
+                       capture_output=True)
+        try:
+            with tempfile.TemporaryDirectory() as cache:
+                return first_call(cache, tree), first_call(cache, tree)
+        finally:
+            subprocess.run(["git", "worktree", "remove", "--force", str(tree)], cwd=ROOT, check=True)
+
+
+def main(baseline: str | None = None):
     warnings.simplefilter("ignore", mvma2d.DeckWarning)
     print(f"mvma2d {mvma2d.__version__}, numpy {np.__version__}, {os.cpu_count()} cores")
     text = EXAMPLE_1.read_text()
@@ -123,7 +154,20 @@ def main():
         cold = first_call(cache)
         warm = first_call(cache)
     print(f"first simulate() in a new process: empty numba cache {cold:6.2f} s, warm cache {warm:6.2f} s")
+    if baseline:
+        was_cold, was_warm = baseline_first_calls(baseline)
+        print(f"  the same at {baseline}: empty numba cache {was_cold:6.2f} s, warm cache {was_warm:6.2f} s "
+              f"(now {cold / was_cold:.0%} of it cold)")
+    with tempfile.TemporaryDirectory() as cache:
+        cold = cli_run(cache)
+        warm = cli_run(cache)
+    print(f"mvma2d run of Example 1 in a new process (all 51 files): empty numba cache {cold:6.2f} s, "
+          f"warm cache {warm:6.2f} s")
 
 
 if __name__ == "__main__":
-    main()
+    import argparse
+
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--baseline", metavar="REV", help="also measure the first calls of this commit")
+    main(parser.parse_args().baseline)
