@@ -11,11 +11,11 @@ Public API::
 """
 
 from mvma2d.deck.model import Deck
-from mvma2d.errors import DeckError, DeckIssue, DeckWarning, SimulationError
+from mvma2d.errors import DeckError, DeckIssue, DeckWarning, ResultFileError, SimulationError
 from mvma2d.io.decks import load_deck, save_deck
 from mvma2d.results.result import Result, load_result
 from mvma2d.simulate import simulate
 
 __version__ = "0.1.0"
-__all__ = ["Deck", "DeckError", "DeckIssue", "DeckWarning", "SimulationError", "Result",
+__all__ = ["Deck", "DeckError", "DeckIssue", "DeckWarning", "ResultFileError", "SimulationError", "Result",
            "load_deck", "save_deck", "simulate", "load_result", "__version__"]

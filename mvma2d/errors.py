@@ -90,5 +90,9 @@ class SimulationError(RuntimeError):
         super().__init__("; ".join(parts))
 
 
+class ResultFileError(ValueError):
+    """A file that is not a readable mvma2d result; the message names the file and what is wrong."""
+
+
 class DeckWarning(UserWarning):
     """Legal but suspect input (for example incompatible G- and R-ratios)."""

@@ -3,14 +3,18 @@
 from __future__ import annotations
 
 import json
+import zipfile
+import zlib
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
 import pandas as pd
 
+from mvma2d.core import layout as L
+from mvma2d.core import vehicle as cv
 from mvma2d.deck.model import Deck
-from mvma2d.errors import DeckError
+from mvma2d.errors import DeckError, ResultFileError
 from mvma2d.io.text import read_toml, write_toml
 from mvma2d.results import categories
 from mvma2d.results.tables import BUILDERS, display_system
@@ -161,19 +165,91 @@ def title_lines(deck: Deck) -> list[str]:
     return [line for line in (run, subs) if line]
 
 
+#: every history a saved result holds: (trailing dimensions, the length its first dimension shares)
+HISTORY_SHAPES = {
+    "step_time": ((), "steps"), "step_vehicle": ((cv.N_COLUMNS,), "steps"), "mu": ((L.N_MU,), "steps"),
+    "q": ((L.NQ,), "rows"), "qd": ((L.NQ,), "rows"), "qdd": ((L.NQ,), "rows"),
+    "energy": ((L.N_ENERGY,), "rows"), "elements": ((L.N_ELEMENT,), "rows"),
+    "contacts": ((None, L.N_CONTACT_OUT), "rows"),   # None: one per interaction
+}
+_META = {"format": int, "completed": bool, "message": str, "wall_time": (int, float), "gravity": (int, float),
+         "output_every": int}
+
+
 def load_result(path) -> Result:
-    """Read a Result written by :meth:`Result.save`."""
+    """Read a Result written by :meth:`Result.save`.
+
+    Raises
+    ------
+    ResultFileError
+        For a file that is not an mvma2d result, is damaged (truncated,
+        arrays missing, extra or of the wrong shape or type) or was written
+        by a newer format; the message says which. Nothing in the file is
+        ever unpickled.
+    DeckError
+        If the deck stored with the result has errors.
+    """
     path = Path(path)
-    with np.load(path, allow_pickle=False) as data:
-        meta = json.loads(str(data["meta"]))
-        if meta.get("format") != FORMAT_VERSION:
-            raise ValueError(f"{path}: result format {meta.get('format')} is not {FORMAT_VERSION}")
-        deck, issues = read_toml(str(data["deck"]), str(path))
-        errors = [i for i in issues if i.severity == "error"]
-        if errors:
-            raise DeckError(errors)
-        known = ("format", "completed", "message", "wall_time", "gravity", "output_every")
-        histories = {key[2:]: data[key].copy() for key in data.files if key.startswith("h_")}
-        return Result(deck, histories, meta["gravity"],
-                      meta["output_every"], meta["completed"], meta["message"], meta["wall_time"],
-                      {k: v for k, v in meta.items() if k not in known})
+
+    def bad(what):
+        return ResultFileError(f"{path}: {what}")
+
+    try:
+        with np.load(path, allow_pickle=False) as data:
+            arrays = {key: data[key] for key in data.files}
+    except FileNotFoundError:
+        raise bad("no such file") from None
+    except (OSError, EOFError, ValueError, zipfile.BadZipFile, zlib.error) as exc:
+        raise bad(f"not a readable result file (.npz written by mvma2d run or Result.save): {exc}") from None
+    for key in ("meta", "deck"):
+        if key not in arrays:
+            raise bad(f"not an mvma2d result: it has no {key!r} record")
+        if arrays[key].dtype.kind != "U" or arrays[key].shape != ():
+            raise bad(f"its {key!r} record is not text")
+    try:
+        meta = json.loads(str(arrays.pop("meta")))
+    except json.JSONDecodeError as exc:
+        raise bad(f"its 'meta' record is not valid JSON: {exc}") from None
+    if not isinstance(meta, dict):
+        raise bad("its 'meta' record is not a JSON object")
+    version = meta.get("format")
+    if isinstance(version, int) and version > FORMAT_VERSION:
+        raise bad(f"written in result format {version} by a newer mvma2d; this version reads format "
+                  f"{FORMAT_VERSION}: upgrade mvma2d, or run the deck again")
+    if version != FORMAT_VERSION:
+        raise bad(f"result format {version} is not {FORMAT_VERSION}: run the deck again")
+    for key, kind in _META.items():
+        if key not in meta:
+            raise bad(f"its 'meta' record lacks {key!r}")
+        if not isinstance(meta[key], kind) or (kind is int and isinstance(meta[key], bool)):
+            raise bad(f"its 'meta' record's {key!r} is {meta[key]!r}")
+    deck, issues = read_toml(str(arrays.pop("deck")), str(path))
+    errors = [i for i in issues if i.severity == "error"]
+    if errors:
+        raise DeckError(errors)
+    extra = sorted(k for k in arrays if not (k.startswith("h_") and k[2:] in HISTORY_SHAPES))
+    if extra:
+        raise bad(f"unexpected arrays {', '.join(extra)}: not written by this version of mvma2d")
+    histories = {}
+    lengths: dict[str, tuple[str, int]] = {}
+    for name, (trailing, shared) in HISTORY_SHAPES.items():
+        if f"h_{name}" not in arrays:
+            raise bad(f"the history {name!r} is missing")
+        value = arrays[f"h_{name}"]
+        if value.dtype != np.float64 or value.ndim != 1 + len(trailing) or any(
+                want is not None and got != want for got, want in zip(value.shape[1:], trailing)):
+            want = ", ".join(["n", *("k" if w is None else str(w) for w in trailing)])
+            raise bad(f"the history {name!r} is {value.dtype} of shape {value.shape}, expected float64 ({want})")
+        first = lengths.setdefault(shared, (name, value.shape[0]))
+        if value.shape[0] != first[1]:
+            raise bad(f"the history {name!r} has {value.shape[0]} rows, {first[0]!r} {first[1]}")
+        histories[name] = value.copy()
+    if meta["output_every"] < 1:
+        raise bad(f"its output step of {meta['output_every']} integration steps is not positive")
+    steps, rows = lengths["steps"][1], lengths["rows"][1]
+    if steps and rows != (steps - 1) // meta["output_every"] + 1:
+        raise bad(f"{rows} output rows do not fit {steps} integration steps at one output every "
+                  f"{meta['output_every']}")
+    known = tuple(_META)
+    return Result(deck, histories, meta["gravity"], meta["output_every"], meta["completed"], meta["message"],
+                  meta["wall_time"], {k: v for k, v in meta.items() if k not in known})
