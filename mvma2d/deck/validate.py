@@ -19,6 +19,12 @@ from mvma2d.deck import units
 from mvma2d.errors import DeckIssue
 
 #: Cards without which no simulation can start.
+#: the most integration steps a run may take: 20 s at 0.01 ms
+MAX_STEPS = 2_000_000
+#: what a run records at every integration step [bytes]: 9 accelerations and angles, the vehicle's
+#: 9 motion columns at the step and at both half steps, and 3 times
+_BYTES_PER_STEP = 8 * (9 + 3 * 9 + 3)
+
 REQUIRED_CARDS = {101: "general controls", 201: "link lengths", 202: "centre-of-mass positions",
                   203: "masses", 204: "moments of inertia", 301: "initial link angles",
                   303: "upper torso position and neck length"}
@@ -70,6 +76,31 @@ class _Checker:
         return self.issues
 
     # --------------------------------------------------------------------
+    def time_controls(self, c, w):
+        """Card 101 fields 5-9: finite times, a positive step, a bounded number of steps, whole multiples."""
+        times = (("start_time", 5), ("end_time", 6), ("integration_step", 7), ("output_step", 8), ("plot_step", 9))
+        not_finite = [(name, fld) for name, fld in times if not math.isfinite(getattr(c, name))]
+        for name, fld in not_finite:
+            self.add(f"{name.replace('_', ' ')} {getattr(c, name)}: expected a finite number of ms", w, 101, fld)
+        if not_finite:
+            return
+        if c.end_time <= c.start_time:
+            self.add(f"end time {c.end_time:g} ms is not after the start time {c.start_time:g} ms", w, 101, 6)
+        elif c.integration_step <= 0:
+            self.add(f"integration step {c.integration_step:g} ms: expected a positive step", w, 101, 7)
+        elif (c.end_time - c.start_time) / c.integration_step > MAX_STEPS:
+            n = (c.end_time - c.start_time) / c.integration_step
+            self.add(f"{c.end_time - c.start_time:g} ms at an integration step of {c.integration_step:g} ms is "
+                     f"{n:.3g} steps, more than the {MAX_STEPS:,} a run may take (its records alone would need "
+                     f"{n * _BYTES_PER_STEP / 2**30:.3g} GiB): shorten the run or lengthen the step", w, 101, 6)
+        else:
+            for name, fld in (("output_step", 8), ("plot_step", 9)):
+                step = getattr(c, name)
+                ratio = step / c.integration_step
+                if step <= 0 or abs(ratio - round(ratio)) > 1e-9 * max(1.0, ratio):
+                    self.add(f"{name.replace('_', ' ')} {step:g} ms: expected a positive whole multiple of the "
+                             f"integration step {c.integration_step:g} ms", w, 101, fld)
+
     def controls(self):
         c = self.deck.controls
         w = ("card", 101)
@@ -79,17 +110,7 @@ class _Checker:
             self.add(f"output unit system {c.output_units}: expected 0, 1 or 2", w, 101, 2)
         if c.gravity < 0:
             self.add(f"gravity {c.gravity:g}: expected zero (standard value) or positive", w, 101, 3)
-        if c.end_time <= c.start_time:
-            self.add(f"end time {c.end_time:g} ms is not after the start time {c.start_time:g} ms", w, 101, 6)
-        if c.integration_step <= 0:
-            self.add(f"integration step {c.integration_step:g} ms: expected a positive step", w, 101, 7)
-        else:
-            for name, fld in (("output_step", 8), ("plot_step", 9)):
-                step = getattr(c, name)
-                ratio = step / c.integration_step
-                if step <= 0 or abs(ratio - round(ratio)) > 1e-9 * max(1.0, ratio):
-                    self.add(f"{name.replace('_', ' ')} {step:g} ms: expected a positive whole multiple of the "
-                             f"integration step {c.integration_step:g} ms", w, 101, fld)
+        self.time_controls(c, w)
         w2 = ("card", 102)
         for name, allowed, fld in (("belt_system", (0, 1, 2, 3), 1), ("airbag", (0, 1), 2),
                                    ("steering_column", (0, 1), 3), ("ellipse_pair_interpretation", (0, 1), 4),

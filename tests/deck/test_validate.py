@@ -83,3 +83,27 @@ def test_segment_connection_warning(example_1):
     d = copy.deepcopy(example_1)
     d.regions["INSTRUMENT PANEL"].segments[1].motion[0].xa += 1.0
     assert any("starts 1 from the end" in i.message for i in validate(d))
+
+
+def _errors(deck):
+    return [str(i) for i in validate(deck) if i.severity == "error"]
+
+
+@pytest.mark.parametrize("name, field", [("integration_step", 7), ("end_time", 6), ("output_step", 8)])
+def test_a_time_control_that_is_not_a_number_is_an_error_not_a_crash(example_1, name, field):
+    """Issue 12: integration_step = nan in a TOML deck crashed check itself."""
+    deck = copy.deepcopy(example_1)
+    setattr(deck.controls, name, float("nan"))
+    errors = _errors(deck)
+    assert any(f"card 101, field {field}" in e and "expected a finite number of ms" in e for e in errors), errors
+
+
+def test_a_run_of_too_many_steps_is_refused_with_its_memory(example_1):
+    """Issue 12: an end time of 1e9 ms asked for gigabytes of records before anything was said."""
+    deck = copy.deepcopy(example_1)
+    deck.controls.end_time = 1e9
+    errors = _errors(deck)
+    assert any("card 101, field 6" in e and "1e+09 steps, more than the 2,000,000 a run may take" in e
+               and "GiB" in e for e in errors), errors
+    with pytest.raises(mvma2d.DeckError, match="more than the 2,000,000"):
+        mvma2d.simulate(deck)
