@@ -19,6 +19,13 @@ from mvma2d.deck import units
 from mvma2d.errors import DeckIssue
 
 #: Cards without which no simulation can start.
+#: the highest output category (Module 12) and the time histories whose columns cards 1300-1401 may
+#: compare: not the input summary (0), the region parameters (2), the severity measures (8, 9), the
+#: test results (41-45), nor the airbag's (18-20) and steering column's (33-36), not yet simulated
+LAST_CATEGORY = 50
+TIME_HISTORY_CATEGORIES = ({1} | set(range(3, 8)) | set(range(10, 18)) | set(range(21, 33)) | set(range(37, 41))
+                           | set(range(46, 51)))
+
 #: the most integration steps a run may take: 20 s at 0.01 ms
 MAX_STEPS = 2_000_000
 #: what a run records at every integration step [bytes]: 9 accelerations and angles, the vehicle's
@@ -423,6 +430,39 @@ class _Checker:
         self.increasing(o.plot_times, "printer plot times", ("card", 1502), 1502, 1)
         if (o.plot_x_min, o.plot_x_max) != (0.0, 0.0) and o.plot_x_max <= o.plot_x_min:
             self.add("printer plot: right margin must exceed the left margin", ("card", 1500), 1500, 4)
+        for n in o.categories:
+            if not 0 <= n <= LAST_CATEGORY:
+                self.add(f"category {n}: expected 0 to {LAST_CATEGORY}", ("card", 1001), 1001, 1)
+        c = self.deck.controls
+        w = ("card", 1003)
+        for name, fld in (("hic_start", 1), ("hic_end", 2), ("femur_sensor_position", 4), ("femur_sensor_mass", 5)):
+            if not (math.isfinite(getattr(o, name)) and getattr(o, name) >= 0):
+                self.add(f"{name.replace('_', ' ')} {getattr(o, name)}: expected zero or a positive number", w,
+                         1003, fld)
+        if o.hic_end > 0 and o.hic_end <= o.hic_start:
+            self.add(f"HIC interval {o.hic_start:g}-{o.hic_end:g} ms: the end must come after the start", w, 1003, 2)
+        if o.hic_start > 0 and o.hic_start >= c.end_time:
+            self.add(f"HIC interval starts at {o.hic_start:g} ms, after the run ends ({c.end_time:g} ms)", w, 1003, 1)
+        leg, leg_mass = self.deck.body.upper_leg_length, self.deck.body.masses[4]
+        if o.femur_sensor_position > leg:
+            self.add(f"femur sensor {o.femur_sensor_position:g} from the hip lies beyond the knee: the upper leg "
+                     f"is {leg:g} long (card 201 field 5)", w, 1003, 4)
+        if o.femur_sensor_mass > leg_mass:
+            self.add(f"femur sensor mass {o.femur_sensor_mass:g} exceeds the upper legs' mass {leg_mass:g} "
+                     "(card 203 field 5)", w, 1003, 5)
+        comparisons = [(1300, k, ((c.category, 1, c.column, 2),)) for k, c in enumerate(o.type_a)]
+        comparisons += [(1401, k, ((c.category, 1, c.column, 2), (c.other_category, 3, c.other_column, 4)))
+                        for k, c in enumerate(o.type_b)]
+        for card, k, variables in comparisons:
+            for category, cfld, column, kfld in variables:
+                if category not in TIME_HISTORY_CATEGORIES:
+                    self.add(f"category {category}: a comparison needs a time-history category (1, 3-7, 10-17, "
+                             "21-32, 37-40, 46-50)", (card, k), card, cfld)
+                elif category in self.deck.not_recorded:
+                    self.add(f"category {category} is switched off on cards 107-111: nothing to compare",
+                             (card, k), card, cfld)
+                if column < 1:
+                    self.add(f"column {column}: columns are numbered from 1 after time", (card, k), card, kfld)
 
 
 _FAMILY_FIRST = {"ellipse": "221, 222", "region": "403, 404", "webbing": "704, 705"}

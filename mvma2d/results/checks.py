@@ -157,11 +157,15 @@ def _deformable_ellipse(result, run, body):
 
 
 def _variable(result, system, category, column):
-    """A recorded variable: column ``column`` (1 = the first after time) of a category's table."""
+    """A recorded variable: column ``column`` (1 = the first after time) of a category's table.
+
+    Returns (t [s], name, values), or (None, reason, None) when the table has no such column (the deck
+    check knows the categories, only the run the widths).
+    """
     table = result.table(category, units=system)
     if "time [ms]" not in table.columns or not 1 <= column < len(table.columns):
-        raise ValueError(f"category {category} has no time-history column {column} (cards 1300-1401 number "
-                         f"them from 1 after time; it has {len(table.columns) - 1})")
+        return None, (f"no column {column} in category {category} (cards 1300-1401 number them from 1 after "
+                      f"time; it has {len(table.columns) - 1})"), None
     return table["time [ms]"].to_numpy() * 1e-3, table.columns[column], table.iloc[:, column].to_numpy(float)
 
 
@@ -176,6 +180,9 @@ def type_a_comparisons(result, system: str, every_step: bool = False) -> pd.Data
     rows = []
     for c in result.deck.output.type_a:
         t, name, x = _variable(result, system, c.category, c.column)
+        if t is None:  # the reason in place of the variable
+            rows.append({"category": c.category, "variable": name, "high test": c.high, "low test": c.low})
+            continue
         s = summary(t, x, c.high, c.low)
         rows.append({"category": c.category, "variable": name, "maximum": s["maximum"],
                      "time of maximum [ms]": s["time of maximum"] * 1e3, "minimum": s["minimum"],
@@ -193,7 +200,10 @@ def type_b_comparisons(result, system: str, every_step: bool = False) -> pd.Data
     frames = []
     for k, c in enumerate(result.deck.output.type_b, start=1):
         t, first, x = _variable(result, system, c.category, c.column)
-        _, second, y = _variable(result, system, c.other_category, c.other_column)
+        t2, second, y = _variable(result, system, c.other_category, c.other_column)
+        if t is None or t2 is None:  # one row with the reason in place of the variable
+            frames.append(pd.DataFrame({"comparison": [k], "first": [first], "second": [second]}))
+            continue
         frames.append(pd.DataFrame({"comparison": k, "time [ms]": t * 1e3, "first": first, "first value": x,
                                     "second": second, "second value": y, "difference": x - y,
                                     "larger": np.where(x > y, "first", np.where(x < y, "second", "equal"))}))

@@ -107,3 +107,23 @@ def test_a_run_of_too_many_steps_is_refused_with_its_memory(example_1):
                and "GiB" in e for e in errors), errors
     with pytest.raises(mvma2d.DeckError, match="more than the 2,000,000"):
         mvma2d.simulate(deck)
+
+
+@pytest.mark.parametrize("change, says", [
+    (lambda o: setattr(o, "femur_sensor_position", 30.0), "femur sensor 30 from the hip lies beyond the knee"),
+    (lambda o: setattr(o, "femur_sensor_mass", 1.0), "femur sensor mass 1 exceeds the upper legs' mass"),
+    (lambda o: (setattr(o, "hic_start", 80.0), setattr(o, "hic_end", 40.0)), "HIC interval 80-40 ms: the end"),
+    (lambda o: setattr(o, "hic_start", 300.0), "starts at 300 ms, after the run ends"),
+    (lambda o: setattr(o, "hic_end", float("nan")), "hic end nan: expected zero or a positive number"),
+    (lambda o: o.categories.append(99), "category 99: expected 0 to 50"),
+    (lambda o: o.type_a.append(m.TypeAComparison(category=99, column=1)), "card 1300, field 1: error: category 99"),
+    (lambda o: o.type_a.append(m.TypeAComparison(category=8, column=1)), "needs a time-history category"),
+    (lambda o: o.type_b.append(m.TypeBComparison(1, 1, 10, 0)), "card 1401, field 4: error: column 0"),
+])
+def test_output_cards_are_checked_against_the_deck_before_a_run(example_1, change, says):
+    """Issue 12: a femur sensor beyond the upper leg, a reversed HIC interval, a test card naming
+    category 99 crashed mid-write, after the simulation."""
+    deck = copy.deepcopy(example_1)
+    change(deck.output)
+    errors = _errors(deck)
+    assert any(says in e for e in errors), errors

@@ -1,11 +1,13 @@
 """Category 6: head, chest and pelvis accelerations along the body axes."""
 
 import math
+import warnings
 
 import numpy as np
 import pytest
 
 import mvma2d
+from mvma2d.deck import model as m
 from tests.conftest import DECKS
 
 
@@ -138,9 +140,8 @@ def test_type_a_and_b_comparisons_of_recorded_variables(free_fall):
     assert (b["first"] == "head resultant acceleration [g]").all()
     np.testing.assert_allclose(b["difference"], 0.0, atol=1e-9)    # both read 1 g
     assert 43 in r.categories and 44 in r.categories
-    with pytest.raises(ValueError, match="no time-history column 99"):
-        r.deck.output.type_a = [TypeAComparison(category=46, column=99)]
-        r.table(43)
+    r.deck.output.type_a = [TypeAComparison(category=46, column=99)]  # a table, not an error (issue 12)
+    assert r.table(43)["variable"].iloc[0].startswith("no column 99 in category 46")
 
 
 def test_input_summary_lists_the_deck_with_its_units():
@@ -152,3 +153,19 @@ def test_input_summary_lists_the_deck_with_its_units():
     assert t.loc["body.masses[1]", "unit"] == "lb-s^2/in"
     assert t.loc["controls.units", "unit"] == ""   # a switch has no unit
     assert 0 in r.categories
+
+
+def test_a_comparison_of_a_column_the_table_lacks_says_so_in_its_table():
+    """Only the run knows a table's width: category 43 names the missing column instead of raising."""
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", mvma2d.DeckWarning)
+        deck = mvma2d.load_deck(DECKS / "tutorial_example_1.dat")
+        deck.controls.end_time = 20.0
+        deck.output.type_a = [m.TypeAComparison(category=10, column=500, high=1.0, low=-1.0),
+                              m.TypeAComparison(category=10, column=1, high=1.0, low=-1.0)]
+        deck.output.type_b = [m.TypeBComparison(10, 500, 10, 1)]
+        result = mvma2d.simulate(deck)
+    a = result.table(43)
+    assert a["variable"].iloc[0].startswith("no column 500 in category 10")
+    assert a["variable"].iloc[1] == result.table(10).columns[1]
+    assert result.table(44)["first"].iloc[0].startswith("no column 500 in category 10")

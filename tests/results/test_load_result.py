@@ -125,3 +125,4 @@ def test_an_object_array_is_never_unpickled(saved, tmp_path):
     assert b"unpickled" in path.read_bytes()  # the payload is really in the file
     with pytest.raises(ResultFileError, match="not a readable result file"):
         mvma2d.load_result(path)
+
