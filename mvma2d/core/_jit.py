@@ -18,13 +18,18 @@ jit = numba.njit(**_OPTIONS, cache=True, _nrt=False)
 #: Decorator for the few wrappers that allocate scratch arrays for kernels.
 jit_allocating = numba.njit(**_OPTIONS, cache=True)
 
-#: Decorator for functions that only kernels call (never Python): the small
-#: helpers and the step loop's two 40-argument callees. A helper is compiled
-#: into its callers once for its argument types, with no Python entry point and
-#: no cache file of its own. A jitted callee instead compiles a specialization
-#: for every literal value a caller passes (kinematics alone asked for 35, one
-#: per point number), and a Python wrapper that unboxes every argument. Called
-#: from Python, a helper is the plain Python function.
+#: Decorator for kernels that only other kernels call and that take long
+#: argument lists (the step loop's 40-array callees): no Python entry point,
+#: whose wrapper unboxing 40 arrays took seconds to compile.
+jit_internal = numba.njit(**_OPTIONS, cache=True, _nrt=False, no_cpython_wrapper=True)
+
+#: Decorator for small helpers that only kernels call (never Python). A helper
+#: is compiled into its callers once for its argument types, with no Python
+#: entry point and no cache file of its own. A jitted callee instead compiles a
+#: specialization for every literal value a caller passes (kinematics alone
+#: asked for 35, one per point number). Called from Python, a helper is the
+#: plain Python function. Keep helpers small: the step loop's large callees,
+#: made helpers, ran 70 % slower.
 _register_helper = register_jitable(**_OPTIONS, _nrt=False)
 
 #: Every helper, so that the first run can count what it compiles.

@@ -14,7 +14,7 @@ import numpy as np
 from mvma2d.core import interaction as ia
 from mvma2d.core import joints as jt
 from mvma2d.core import linkage as cl
-from mvma2d.core._jit import helper, jit
+from mvma2d.core._jit import jit, jit_internal
 from mvma2d.core.layout import (
     E_CONTACT_FRICTION,
     E_FRICTION,
@@ -77,7 +77,7 @@ def _table(times, values, start, stop, t):
     return jt.muscle_activity(times[start:stop], values[start:stop], t)
 
 
-@helper
+@jit_internal
 def derivatives(t, y, dy, lp, jrows, neck, shoulder, muscles, m_time, m_value, m_start,
                 reference, head, hf_time, hf_value, hf_start,
                 jstate, sstate, mstate, pos, jac, gam, M, Lf, h, Q, psi, psid, comp, elements, record,
@@ -214,7 +214,7 @@ def derivatives(t, y, dy, lp, jrows, neck, shoulder, muscles, m_time, m_value, m
     return ST_OK, -1
 
 
-@helper
+@jit_internal
 def update_path_state(t, dt, y, lp, jrows, shoulder, muscles, m_time, m_value, m_start, reference,
                       jstate, sstate, mstate, psi, psid, pos, jac, gam, vrow, vehicle, contact, contact_state,
                       material_state):

@@ -2,49 +2,59 @@
 
 The first run compiles every kernel, so each needless specialization costs
 every new user seconds (issue 11: kinematics alone once asked for 35, one per
-point number it passed as a constant).
+point number it passed as a constant). What a process loads from numba's cache
+shows no signatures of the kernels' callees, so the compile is watched in a
+fresh process with an empty cache (about a minute).
 """
 
-import warnings
+import json
+import os
+import subprocess
+import sys
 
-import numba
 import pytest
-from numba.core import types
 
+from tests.conftest import DECKS, ROOT
+
+REPORT = """
+import json, warnings
+import numba
 import mvma2d
 from mvma2d.core import contact, integrate, interaction, joints, linkage, materials, tables, vehicle
-from tests.conftest import DECKS
-
-MODULES = (contact, integrate, interaction, joints, linkage, materials, tables, vehicle)
-
-
-def _dispatchers():
-    for module in MODULES:
-        for name, obj in vars(module).items():
-            if isinstance(obj, numba.core.dispatcher.Dispatcher) and obj.py_func.__module__ == module.__name__:
-                yield f"{module.__name__}.{name}", obj
+warnings.simplefilter("ignore")
+mvma2d.simulate(mvma2d.load_deck(r"{deck}"))
+report = {{}}
+for module in (contact, integrate, interaction, joints, linkage, materials, tables, vehicle):
+    for name, obj in vars(module).items():
+        if isinstance(obj, numba.core.dispatcher.Dispatcher) and obj.py_func.__module__ == module.__name__:
+            report[module.__name__ + "." + name] = {{
+                "signatures": [str(s) for s in obj.signatures],
+                "literal": [str(s) for s in obj.signatures
+                            if any(isinstance(a, (numba.types.Literal, numba.types.Omitted)) for a in s)],
+                "python_entry": not obj.targetoptions.get("no_cpython_wrapper", False)}}
+print(json.dumps(report))
+"""
 
 
 @pytest.fixture(scope="module")
-def compiled():
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", mvma2d.DeckWarning)
-        mvma2d.simulate(mvma2d.load_deck(DECKS / "tutorial_example_1.dat"))
-    return dict(_dispatchers())
+def compiled(tmp_path_factory):
+    env = dict(os.environ, NUMBA_CACHE_DIR=str(tmp_path_factory.mktemp("numba-cache")))
+    run = subprocess.run([sys.executable, "-c", REPORT.format(deck=DECKS / "tutorial_example_1.dat")],
+                         capture_output=True, text=True, env=env, cwd=ROOT, timeout=600)
+    assert run.returncode == 0, run.stderr
+    return json.loads(run.stdout.strip().splitlines()[-1])
 
 
 def test_example_1_compiles_no_kernel_for_a_literal_value(compiled):
-    literal = {name: [str(s) for s in d.signatures if any(isinstance(a, (types.Literal, types.Omitted)) for a in s)]
-               for name, d in compiled.items()}
-    assert {k: v for k, v in literal.items() if v} == {}
+    assert {name: k["literal"] for name, k in compiled.items() if k["literal"]} == {}
 
 
 def test_example_1_compiles_each_kernel_once(compiled):
-    several = {name: len(d.signatures) for name, d in compiled.items() if len(d.signatures) > 1}
-    assert several == {}
+    assert {name: len(k["signatures"]) for name, k in compiled.items() if len(k["signatures"]) > 1} == {}
+    assert len(compiled["mvma2d.core.integrate.derivatives"]["signatures"]) == 1  # the report sees callees
 
 
-def test_the_step_loops_callees_have_no_python_entry_point():
+def test_the_step_loops_callees_have_no_python_entry_point(compiled):
     """derivatives and update_path_state take 40 arrays: a Python wrapper for them cost seconds to compile."""
-    assert not isinstance(integrate.derivatives, numba.core.dispatcher.Dispatcher)
-    assert not isinstance(integrate.update_path_state, numba.core.dispatcher.Dispatcher)
+    for name in ("derivatives", "update_path_state"):
+        assert compiled[f"mvma2d.core.integrate.{name}"]["python_entry"] is False
