@@ -138,7 +138,10 @@ def staged(folder: Path, names: Iterable[str], force: bool) -> Iterator[Path]:
     try:
         check_folder(folder, names, force)  # again, under the lock: the folder may have changed meanwhile
         for old in folder.glob(_STAGING_PREFIX + "*"):  # left by a run that died (the lock is free)
-            shutil.rmtree(old, ignore_errors=True) if old.is_dir() else old.unlink(missing_ok=True)
+            if old.is_dir():
+                shutil.rmtree(old, ignore_errors=True)
+            else:
+                old.unlink(missing_ok=True)
         staging = Path(tempfile.mkdtemp(dir=folder, prefix=_STAGING_PREFIX))
         try:
             yield staging
