@@ -85,19 +85,22 @@ FIXED_NAMES = ("stick_figures.png", "45_printer_plots.txt", "printout.txt", "sum
 
 def output_names(result, gif: bool) -> list[str]:
     """The files a run writes for this result."""
-    from mvma2d.results import categories
-
-    drawn = [n for n in FIGURE_CATEGORIES if n in result.categories]
-    return ([f"{categories.slug(n)}.csv" for n in result.categories] + [f"{categories.slug(n)}.png" for n in drawn]
-            + list(FIXED_NAMES) + ["animation.gif"] * gif)
+    return _names(result.categories, gif)
 
 
 def possible_names(gif: bool) -> list[str]:
     """Every file a run may write, whatever its categories: what the folder is checked for before a run."""
     from mvma2d.results import categories
 
-    return ([f"{categories.slug(n)}.csv" for n in categories.TITLES]
-            + [f"{categories.slug(n)}.png" for n in FIGURE_CATEGORIES] + list(FIXED_NAMES) + ["animation.gif"] * gif)
+    return _names(categories.TITLES, gif)
+
+
+def _names(available, gif: bool) -> list[str]:
+    from mvma2d.results import categories
+
+    drawn = [n for n in FIGURE_CATEGORIES if n in available]
+    return ([f"{categories.slug(n)}.csv" for n in available] + [f"{categories.slug(n)}.png" for n in drawn]
+            + list(FIXED_NAMES) + ["animation.gif"] * gif)
 
 
 def write_outputs(result, out: Path, force: bool, source, gif: bool = False) -> int:

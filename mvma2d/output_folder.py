@@ -153,10 +153,8 @@ def staged(folder: Path, names: Iterable[str], force: bool) -> Iterator[Path]:
             _replace_manifest(folder, earlier | names)  # every file that may be ours during the moves
             for name in sorted(names):
                 os.replace(staging / name, folder / name)
-            present = {p.name for p in folder.iterdir()}
             for name in sorted(earlier - names):  # an earlier run's files this one does not write
-                if name in present:
-                    (folder / name).unlink()
+                (folder / name).unlink(missing_ok=True)
             _replace_manifest(folder, names)
             (folder / INCOMPLETE).unlink()
         finally:
