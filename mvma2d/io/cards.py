@@ -63,11 +63,11 @@ def _split_lines(text: str, file: str | None, issues: list[DeckIssue]) -> list[R
                 number = int(tokens.pop())
             out.append(RawLine(i, line, number, tokens))
             continue
-        if len(line) > 80:
+        if len(line.rstrip()) > 80:  # blanks beyond column 80 (an editor's padding) are nothing
             issues.append(DeckIssue(
-                f"line is {len(line)} columns long; a card has 80 (nine 8-column fields and the "
+                f"line is {len(line.rstrip())} columns long; a card has 80 (nine 8-column fields and the "
                 "card number in columns 73-80)", file, i))
-            line = line[:80]
+        line = line[:80]
         ident = line[72:80].strip()
         number = None
         if ident:
@@ -121,7 +121,10 @@ def parse_number(text: str) -> float:
     s = text.strip()
     if not _NUMBER.match(s):
         raise ValueError(s)
-    return float(s.replace("D", "E").replace("d", "e"))
+    v = float(s.replace("D", "E").replace("d", "e"))
+    if not math.isfinite(v):
+        raise ValueError(s)  # an exponent beyond double precision, 1E999
+    return v
 
 
 def format_number(x: float, width: int = 8) -> str:
@@ -143,10 +146,13 @@ def format_number(x: float, width: int = 8) -> str:
         s = r.rstrip("0") if "." in r else r + "."
         s = s.replace("0.", ".", 1) if s.startswith("0.") else s.replace("-0.", "-.", 1)
         candidates.append(s)
+    full, full_exp = f"{x:.16e}".split("e")
     for digits in range(15, -1, -1):
         mant, exp = f"{x:.{digits}e}".split("e")
         mant = mant.rstrip("0") if "." in mant else mant + "."
         candidates.append(f"{mant}E{int(exp)}")
+        # cut rather than rounded, for numbers whose rounding overflows (1.795E308 -> 1.79E308)
+        candidates.append(f"{full[:full.index('.') + 1 + digits]}E{int(full_exp)}")
         fixed = f"{x:.{digits}f}".rstrip("0")
         fixed = fixed.replace("0.", ".", 1) if fixed.startswith("0.") else fixed.replace("-0.", "-.", 1)
         if fixed not in ("", ".", "-.", "-"):
@@ -155,7 +161,7 @@ def format_number(x: float, width: int = 8) -> str:
     if exact:
         plain = [c for c in exact if "E" not in c]  # F format reads best where it fits
         return min(plain or exact, key=len)
-    fitting = [c for c in candidates if len(c) <= width]
+    fitting = [c for c in candidates if len(c) <= width and math.isfinite(float(c))]  # 2.E308 overflows
     if not fitting:
         raise ValueError(f"{x!r} cannot be written in {width} columns")
     return min(fitting, key=lambda c: (abs(float(c) - x), len(c)))
@@ -250,6 +256,8 @@ class _Reader:
         texts = _card_fields(raw, lay)
         if 10 in texts:
             self.error(f"more values than the card's nine fields: {texts[10]!r}", raw.line, lay.number)
+        if raw.tokens is not None:
+            self._short_tabbed_card(raw, lay, texts)
         values, reserved = {}, {}
         by_pos = {f.position: f for f in lay.fields}
         for pos in range(1, 10):
@@ -264,9 +272,6 @@ class _Reader:
                     v = parse_number(text)
                 except ValueError:
                     self.error(self._bad_number(text, f), raw.line, lay.number, pos)
-                    continue
-                if not math.isfinite(v):
-                    self.error(f"{text.strip()!r} is not a finite number", raw.line, lay.number, pos)
                     continue
                 if f is None or f.attr is None:
                     if v != 0.0:
@@ -287,10 +292,28 @@ class _Reader:
                     values[f.attr] = name
         return values, reserved
 
+    def _short_tabbed_card(self, raw, lay, texts):
+        """Warn when tabs give fewer fields than the card has: a blank field left out (one tab
+        instead of two) shifts every later value one field left, which nothing else can detect."""
+        named = [f for f in lay.fields if f.attr is not None and f.type != TEXT]
+        if not named:
+            return
+        last = max(f.position + f.width - 1 for f in named)
+        given = max((pos for pos in texts if pos <= 9), default=0)
+        given += next((f.width - 1 for f in lay.fields if f.position == given), 0)
+        if given < last:
+            missing = [f.attr for f in named if f.position > given]
+            self.error(f"tab-separated card gives {given} of its {last} fields; {', '.join(missing)} "
+                       "taken as blank. If a blank field was left out in between, the values after it "
+                       "have moved one field left: give every field, an empty one as two tabs in a row",
+                       raw.line, lay.number, given + 1, severity="warning")
+
     @staticmethod
     def _bad_number(text, f):
         s = text.strip()
         what = f" for {f.attr}" if f is not None and f.attr else ""
+        if _NUMBER.match(s):
+            return f"{s!r}{what} is not a finite number: its exponent is beyond double precision (about 1E308)"
         if " " in s:
             return (f"{s!r}{what}: two values in one field, or a value spilling over from the "
                     "neighbouring field; each number must lie within its own 8 columns")

@@ -30,7 +30,7 @@ def test_parse_number_formats_of_figure_1_23(text, value):
     assert parse_number(text) == value
 
 
-@pytest.mark.parametrize("text", ["1.2.3", "abc", "1,5", "1 .5", "E5", "--1", "1.2E", ""])
+@pytest.mark.parametrize("text", ["1.2.3", "abc", "1,5", "1 .5", "E5", "--1", "1.2E", "", "1E999", "-1.D400"])
 def test_parse_number_rejects(text):
     with pytest.raises(ValueError):
         parse_number(text)
@@ -113,6 +113,25 @@ def test_fixed_and_tabbed_forms_read_alike():
     assert a.deck.ellipses["THORAX"].link == 2
     assert a.deck.regions["INSTRUMENT PANEL"].material == "IPMAT"
     assert a.deck.reserved["401:INSTRUMENT PANEL.6"] == 1.0
+
+
+def test_trailing_blanks_past_column_80_are_accepted():
+    """Issue 12: an editor's padding beyond column 80 made a valid card an error."""
+    card = "1.      1.      32.174  0.      0.      200.    1.      5.      10.          101"
+    assert read_cards(card + "     \n").deck == read_cards(card + "\n").deck
+    assert not [i for i in read_cards(card + "     \n").issues if "columns long" in i.message]
+    assert [i.line for i in read_cards(card + "   x\n").issues if "84 columns long" in i.message] == [1]
+
+
+def test_a_tab_separated_card_with_a_blank_field_left_out_warns():
+    """Issue 12: one tab instead of two shifted every later field silently (card 201 field 6 is blank)."""
+    full = "1.1\t13.44\t3.4\t5.\t15.8\t\t10.3\t3.25\t-.88\t201\n"
+    short = "1.1\t13.44\t3.4\t5.\t15.8\t10.3\t3.25\t-.88\t201\n"
+    assert [i for i in read_cards(full).issues if "tab-separated" in i.message] == []
+    (warning,) = [i for i in read_cards(short).issues if "tab-separated" in i.message]
+    assert (warning.severity, warning.line, warning.card, warning.field) == ("warning", 1, 201, 9)
+    assert "gives 8 of its 9 fields; shoulder_rest_z taken as blank" in warning.message
+    assert read_cards(short).deck.body.upper_torso_to_shoulder == 10.3  # the shift the warning is about
 
 
 def test_tutorial_text_figure_13_7_joint_cards_read_as_printed():
