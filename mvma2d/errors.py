@@ -18,6 +18,9 @@ class DeckIssue:
         number (fields 1-9 of eight columns each).
     severity : str
         ``"error"`` or ``"warning"``.
+    key : str, optional
+        Where in the TOML form (or a Deck built in Python): the key path,
+        ``body.masses`` or ``curves.HSTAT.points[2]``.
     """
 
     message: str
@@ -26,6 +29,7 @@ class DeckIssue:
     card: int | None = None
     field: int | None = None
     severity: str = "error"
+    key: str | None = None
 
     def __str__(self) -> str:
         where = []
@@ -37,6 +41,8 @@ class DeckIssue:
             where.append(f"card {self.card}")
         if self.field is not None:
             where.append(f"field {self.field}")
+        if self.key:
+            where.append(self.key)
         prefix = ", ".join(where)
         kind = "warning" if self.severity == "warning" else "error"
         return f"{prefix}: {kind}: {self.message}" if prefix else f"{kind}: {self.message}"

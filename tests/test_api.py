@@ -67,9 +67,14 @@ def test_toml_mistakes_name_their_key(deck, tmp_path):
     path.write_text(text)
     with pytest.raises(mvma2d.DeckError) as exc:
         mvma2d.load_deck(path)
-    messages = [i.message for i in exc.value.issues]
-    assert any("controls.end_time: expected a number" in m for m in messages)
-    assert any("controls.integraton_step: unknown field; did you mean 'integration_step'?" in m for m in messages)
+    shown = str(exc.value).splitlines()
+    lines = text.splitlines()
+    by_key = {i.key: i for i in exc.value.issues}
+    assert by_key["controls.end_time"].message == "expected a number, got 'long'"
+    assert lines[by_key["controls.end_time"].line - 1].startswith("end_time =")
+    assert by_key["controls.integraton_step"].message == "unknown field; did you mean 'integration_step'?"
+    assert lines[by_key["controls.integraton_step"].line - 1].startswith("integraton_step =")
+    assert any(s.startswith(f"{path}, line ") and ", controls.end_time: error: expected a number" in s for s in shown)
 
 
 def test_table_by_number_or_name_with_units_in_columns(result):

@@ -33,6 +33,7 @@ JOINT_NAMES = (
 #: angle (235), the shoulder excursion (236) and the neck axial element (237).
 MUSCLE_SITES = JOINT_NAMES + ("shoulder_link", "shoulder_excursion", "neck_axial")
 MATERIAL_FAMILIES = ("ellipse", "region", "webbing")
+CURVE_ROLES = ("static", "spike", "g_ratio", "r_ratio")
 #: Output categories in the default printing order (Figure 13-13).
 DEFAULT_CATEGORY_ORDER = (
     0, 1, 46, 47, 48, 10, 11, 12, 13, 14, 21, 22, 37, 38, 49, 50, 15, 23, 24, 25, 26,
@@ -41,14 +42,20 @@ DEFAULT_CATEGORY_ORDER = (
 )
 
 
-def q(default, kind: str = "none", doc: str = ""):
-    """A scalar deck field with its quantity kind and description."""
-    return field(default=default, metadata={"kind": kind, "doc": doc})
+def q(default, kind: str = "none", doc: str = "", choices: tuple | None = None):
+    """A scalar deck field with its quantity kind and description (and, for a name, its allowed values)."""
+    return field(default=default, metadata={"kind": kind, "doc": doc, "choices": choices})
 
 
 def qlist(factory, kind: str = "none", doc: str = ""):
-    """A list or dict deck field (default made fresh for each instance)."""
-    return field(default_factory=factory, metadata={"kind": kind, "doc": doc})
+    """A list or dict deck field (default made fresh for each instance).
+
+    A list whose default is not empty has that default's length always
+    (eight masses, nine initial angles): the metadata's ``length``.
+    """
+    default = factory()
+    length = len(default) if isinstance(default, list) and default else None
+    return field(default_factory=factory, metadata={"kind": kind, "doc": doc, "length": length})
 
 
 def _zeros(n):
@@ -219,7 +226,7 @@ class Ellipse:
 class Material:
     """Cards 221/222 (ellipse), 403/404 (region), 704/705 (webbing): Module 6 material."""
 
-    family: str = q("ellipse", "name", "ellipse, region or webbing: which cards define it")
+    family: str = q("ellipse", "name", "ellipse, region or webbing: which cards define it", MATERIAL_FAMILIES)
     spike_peak: float = q(0.0, "length", "delta_A, deflection at the peak of the inertial spike")
     spike_cutoff: float = q(0.0, "length", "delta_B, deflection where inertial effects cease")
     yield_deflection: float = q(0.0, "length", "delta_C, elastic limit")
@@ -243,8 +250,8 @@ class Curve:
     is ``c0 + c1 d + ... + c5 d^5``.
     """
 
-    family: str = q("ellipse", "name", "ellipse, region or webbing: which cards define it")
-    role: str = q("static", "name", "static, spike, g_ratio or r_ratio")
+    family: str = q("ellipse", "name", "ellipse, region or webbing: which cards define it", MATERIAL_FAMILIES)
+    role: str = q("static", "name", "static, spike, g_ratio or r_ratio", CURVE_ROLES)
     points: list[list[float]] = qlist(list, "loading_curve", "(deflection, value) pairs")
     polynomial: list[float] = qlist(list, "loading_curve", "polynomial coefficients, if not tabular")
 

@@ -8,6 +8,7 @@ dataclasses and reports each mistake by its key path.
 from __future__ import annotations
 
 import difflib
+import math
 import types
 import typing
 from dataclasses import fields, is_dataclass
@@ -34,43 +35,57 @@ def to_plain(obj):
 def from_plain(cls, data, path: str = "", issues: list[DeckIssue] | None = None, file=None):
     """Build ``cls`` from plain data; append a DeckIssue for every mismatch.
 
-    Returns the object (with defaults where the data were wrong) so that all
-    mistakes are found in one pass.
+    Checks types, finite numbers, the fixed length of a list whose default is
+    not empty (``length`` in the field's metadata) and the allowed values of a
+    name (``choices``); each issue's ``key`` is the key path. Returns the
+    object (with defaults where the data were wrong) so that all mistakes are
+    found in one pass.
     """
     issues = [] if issues is None else issues
-    return _build(cls, data, path, issues, file)
+    found: list[tuple[str, str]] = []
+    obj = _build(cls, data, path, found)
+    issues += [DeckIssue(msg, file, key=key or None) for key, msg in found]
+    return obj
 
 
-def _build(tp, data, path, issues, file):
+def _build(tp, data, path, found):
     origin = typing.get_origin(tp)
     if origin in (typing.Union, types.UnionType):
         args = [a for a in typing.get_args(tp) if a is not type(None)]
-        return None if data is None else _build(args[0], data, path, issues, file)
+        return None if data is None else _build(args[0], data, path, found)
     if is_dataclass(tp):
         if not isinstance(data, dict):
-            issues.append(DeckIssue(f"{path or 'deck'}: expected a table of fields, got {_show(data)}", file))
+            found.append((path, f"expected a table of fields, got {_show(data)}"))
             return tp()
         hints = typing.get_type_hints(tp)
-        names = [f.name for f in fields(tp)]
+        meta = {f.name: f.metadata for f in fields(tp)}
         kwargs = {}
         for key, value in data.items():
+            where = _join(path, key)
             if key not in hints:
-                close = difflib.get_close_matches(key, names, n=1)
+                close = difflib.get_close_matches(key, list(meta), n=1)
                 hint = f"; did you mean {close[0]!r}?" if close else ""
-                issues.append(DeckIssue(f"{_join(path, key)}: unknown field{hint}", file))
+                found.append((where, f"unknown field{hint}"))
                 continue
-            kwargs[key] = _build(hints[key], value, _join(path, key), issues, file)
+            length, choices = meta[key].get("length"), meta[key].get("choices")
+            if length is not None and isinstance(value, list) and len(value) != length:
+                found.append((where, f"expected {length} values, got {len(value)}"))
+                continue
+            if choices and isinstance(value, str) and value not in choices:
+                found.append((where, f"{value!r}: expected one of {', '.join(choices)}"))
+                continue
+            kwargs[key] = _build(hints[key], value, where, found)
         return tp(**kwargs)
     if origin is list:
         (item,) = typing.get_args(tp)
         if not isinstance(data, list):
-            issues.append(DeckIssue(f"{path}: expected a list, got {_show(data)}", file))
+            found.append((path, f"expected a list, got {_show(data)}"))
             return []
-        return [_build(item, v, f"{path}[{i}]", issues, file) for i, v in enumerate(data)]
+        return [_build(item, v, f"{path}[{i}]", found) for i, v in enumerate(data)]
     if origin is dict:
         key_t, val_t = typing.get_args(tp)
         if not isinstance(data, dict):
-            issues.append(DeckIssue(f"{path}: expected a table, got {_show(data)}", file))
+            found.append((path, f"expected a table, got {_show(data)}"))
             return {}
         out = {}
         for k, v in data.items():
@@ -78,25 +93,29 @@ def _build(tp, data, path, issues, file):
                 try:
                     k2 = int(k)
                 except ValueError:
-                    issues.append(DeckIssue(f"{_join(path, k)}: expected a whole-number key", file))
+                    found.append((_join(path, k), "expected a whole-number key"))
                     continue
             else:
                 k2 = k
-            out[k2] = _build(val_t, v, _join(path, str(k)), issues, file)
+            out[k2] = _build(val_t, v, _join(path, str(k)), found)
         return out
     if tp is float:
         if isinstance(data, bool) or not isinstance(data, (int, float)):
-            issues.append(DeckIssue(f"{path}: expected a number, got {_show(data)}", file))
+            found.append((path, f"expected a number, got {_show(data)}"))
+            return 0.0
+        if not math.isfinite(data):
+            found.append((path, f"{data}: expected a finite number"))
             return 0.0
         return float(data)
     if tp is int:
-        if isinstance(data, bool) or not isinstance(data, (int, float)) or data != int(data):
-            issues.append(DeckIssue(f"{path}: expected a whole number, got {_show(data)}", file))
+        if isinstance(data, bool) or not isinstance(data, (int, float)) or not math.isfinite(data) \
+                or data != int(data):
+            found.append((path, f"expected a whole number, got {_show(data)}"))
             return 0
         return int(data)
     if tp is str:
         if not isinstance(data, str):
-            issues.append(DeckIssue(f"{path}: expected text, got {_show(data)}", file))
+            found.append((path, f"expected text, got {_show(data)}"))
             return ""
         return data
     raise TypeError(f"unsupported field type {tp!r} at {path}")  # a bug in the model, not in input

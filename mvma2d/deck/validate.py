@@ -16,6 +16,7 @@ import numpy as np
 
 from mvma2d.deck import model as m
 from mvma2d.deck import units
+from mvma2d.deck.structure import check_structure
 from mvma2d.errors import DeckIssue
 
 #: Cards without which no simulation can start.
@@ -84,13 +85,8 @@ class _Checker:
 
     # --------------------------------------------------------------------
     def time_controls(self, c, w):
-        """Card 101 fields 5-9: finite times, a positive step, a bounded number of steps, whole multiples."""
-        times = (("start_time", 5), ("end_time", 6), ("integration_step", 7), ("output_step", 8), ("plot_step", 9))
-        not_finite = [(name, fld) for name, fld in times if not math.isfinite(getattr(c, name))]
-        for name, fld in not_finite:
-            self.add(f"{name.replace('_', ' ')} {getattr(c, name)}: expected a finite number of ms", w, 101, fld)
-        if not_finite:
-            return
+        """Card 101 fields 5-9: a positive step, a bounded number of steps, whole multiples (all are finite:
+        the structural check comes first)."""
         if c.end_time <= c.start_time:
             self.add(f"end time {c.end_time:g} ms is not after the start time {c.start_time:g} ms", w, 101, 6)
         elif c.integration_step <= 0:
@@ -436,7 +432,7 @@ class _Checker:
         c = self.deck.controls
         w = ("card", 1003)
         for name, fld in (("hic_start", 1), ("hic_end", 2), ("femur_sensor_position", 4), ("femur_sensor_mass", 5)):
-            if not (math.isfinite(getattr(o, name)) and getattr(o, name) >= 0):
+            if not getattr(o, name) >= 0:
                 self.add(f"{name.replace('_', ' ')} {getattr(o, name)}: expected zero or a positive number", w,
                          1003, fld)
         if o.hic_end > 0 and o.hic_end <= o.hic_start:
@@ -516,4 +512,7 @@ def validate(deck: m.Deck, *, source: dict | None = None, file: str | None = Non
     list of DeckIssue
         Errors and warnings (``severity``), in the order found.
     """
+    structural = check_structure(deck, file)
+    if structural:
+        return structural  # the value checks index into lists whose shape is wrong
     return _Checker(deck, source, file, present).run()

@@ -11,7 +11,7 @@ from mvma2d.deck.validate import validate
 from mvma2d.errors import DeckError, DeckIssue, DeckWarning
 from mvma2d.io.card_writer import write_cards
 from mvma2d.io.cards import read_cards
-from mvma2d.io.text import read_toml, write_toml
+from mvma2d.io.text import locate_keys, read_toml, write_toml
 
 _TOML_LINE = re.compile(r"^\s*(\[|[A-Za-z_][\w.\-\"]*\s*=)")
 
@@ -31,7 +31,7 @@ def parse_deck(text: str, file: str | None = None) -> tuple[Deck, list[DeckIssue
     if looks_like_toml(text):
         deck, issues = read_toml(text, file)
         if not any(i.severity == "error" for i in issues):
-            issues += validate(deck, file=file)
+            issues += locate_keys(validate(deck, file=file), text)
         return deck, issues
     read = read_cards(text, file)
     issues = list(read.issues)

@@ -89,13 +89,13 @@ def _errors(deck):
     return [str(i) for i in validate(deck) if i.severity == "error"]
 
 
-@pytest.mark.parametrize("name, field", [("integration_step", 7), ("end_time", 6), ("output_step", 8)])
-def test_a_time_control_that_is_not_a_number_is_an_error_not_a_crash(example_1, name, field):
+@pytest.mark.parametrize("name", ["integration_step", "end_time", "output_step"])
+def test_a_time_control_that_is_not_a_number_is_an_error_not_a_crash(example_1, name):
     """Issue 12: integration_step = nan in a TOML deck crashed check itself."""
     deck = copy.deepcopy(example_1)
     setattr(deck.controls, name, float("nan"))
     errors = _errors(deck)
-    assert any(f"card 101, field {field}" in e and "expected a finite number of ms" in e for e in errors), errors
+    assert errors == [f"controls.{name}: error: nan: expected a finite number"]
 
 
 def test_a_run_of_too_many_steps_is_refused_with_its_memory(example_1):
@@ -114,7 +114,7 @@ def test_a_run_of_too_many_steps_is_refused_with_its_memory(example_1):
     (lambda o: setattr(o, "femur_sensor_mass", 1.0), "femur sensor mass 1 exceeds the upper legs' mass"),
     (lambda o: (setattr(o, "hic_start", 80.0), setattr(o, "hic_end", 40.0)), "HIC interval 80-40 ms: the end"),
     (lambda o: setattr(o, "hic_start", 300.0), "starts at 300 ms, after the run ends"),
-    (lambda o: setattr(o, "hic_end", float("nan")), "hic end nan: expected zero or a positive number"),
+    (lambda o: setattr(o, "hic_end", float("nan")), "output.hic_end: error: nan: expected a finite number"),
     (lambda o: o.categories.append(99), "category 99: expected 0 to 50"),
     (lambda o: o.type_a.append(m.TypeAComparison(category=99, column=1)), "card 1300, field 1: error: category 99"),
     (lambda o: o.type_a.append(m.TypeAComparison(category=8, column=1)), "needs a time-history category"),
