@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 import pandas as pd
 
@@ -22,7 +24,9 @@ def region_parameters(result, system: str, every_step: bool = False) -> pd.DataF
     inertial), ``edge constant``, ``direction factor`` (card 409),
     ``material side x, z``: the unit normal into the material at the start
     time (inertial), ``penetration limit`` [length]: the card's or, when it
-    is blank, Module 5's max(delta0, v dt) (inf: no limit).
+    is blank, Module 5's max(delta0, v dt); ``penetration limit from`` says
+    which, or that there is none (NaN limit: no initial deflection and a vehicle
+    at rest, as in a drop test, where the advice would reject every contact).
     """
     run = _Run(result, 2, every_step)
     c = run.model.contacts
@@ -37,12 +41,16 @@ def region_parameters(result, system: str, every_step: bool = False) -> pd.DataF
                                                   result.time[0], v[cv.X], v[cv.Z], v[cv.VX], v[cv.VZ],
                                                   v[cv.THETA], v[cv.OMEGA])
         tx, tz, nx, nz, _ = cc.segment_frame(xa, za, xb, zb, c.segments[g, L.SG_SIGMA])
+        limit = c.segments[g, L.SG_LIMIT]
         rows.append({"region": region_name, "segment": segment_name, "material": region.material,
                      "friction class": region.friction_class,
                      "frame": "vehicle" if region.frame == 0 else "inertial",
                      "edge constant": seg.edge_constant, "direction factor": seg.direction_factor,
                      "material side x": nx, "material side z": nz,
-                     f"penetration limit [{label}]": c.segments[g, L.SG_LIMIT] / factor,
+                     f"penetration limit [{label}]": limit / factor if math.isfinite(limit) else math.nan,
+                     "penetration limit from": ("card 410" if seg.penetration_limit > 0 else
+                                                "max(delta0, v dt)" if math.isfinite(limit) else
+                                                "none: no initial deflection, vehicle at rest"),
                      "positions": len(seg.motion)})
     return pd.DataFrame(rows)
 
