@@ -261,7 +261,11 @@ def cmd_check(args) -> int:
     text = _read_text(path)
     if text is None:
         return 1
-    _, issues = parse_deck(text, str(path))
+    deck, issues = parse_deck(text, str(path))
+    if not any(i.severity == "error" for i in issues):
+        from mvma2d.simulate import start_issues
+
+        issues += start_issues(deck, str(path))
     for issue in issues[:DeckError.SHOWN]:
         print(issue)
     if len(issues) > DeckError.SHOWN:

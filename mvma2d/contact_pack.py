@@ -21,6 +21,7 @@ from mvma2d.core import linkage as cl
 from mvma2d.core import vehicle as cv
 from mvma2d.deck import units
 from mvma2d.deck.model import Deck
+from mvma2d.errors import DeckIssue
 from mvma2d.materials_pack import pack_materials, shared_controls
 
 N_ELLIPSE_CLASSES = 5
@@ -170,6 +171,57 @@ def initial_deflections(model: ContactModel, q0: np.ndarray, linkage: np.ndarray
                                            model.pairs, True)[:5]
         out[k] = d if (edge > 0.0 and d > 0.0) else 0.0
     return out
+
+
+def material_reach(deck: Deck, name: str) -> float:
+    """The deepest deflection a material's static loading curve describes [deck length]: its
+    last point (beyond it the curve is extrapolated); 0 for rigid, inf for a polynomial curve."""
+    mat = deck.materials.get(name)
+    if mat is None:
+        return 0.0
+    curve = deck.curves.get(mat.static_curve)
+    if curve is None or curve.polynomial or not curve.points:
+        return math.inf
+    return curve.points[-1][0]
+
+
+def start_penetrations(deck: Deck, model: ContactModel, q0: np.ndarray, linkage: np.ndarray,
+                       vehicle0: np.ndarray) -> list[DeckIssue]:
+    """Warnings for an ellipse that starts deeper in a segment than the contact can treat as real.
+
+    Two depths matter: the segment's penetration limit (deeper, and Module 5 takes the
+    contact as false, so the body falls through the surface), and the reach of the two
+    materials together (deeper, and their force is extrapolated past every card).
+    """
+    system = deck.controls.units
+    length = units.to_si("length", system)
+    unit = units.label("length", system)
+    d0 = initial_deflections(model, q0, linkage, vehicle0, deck.controls.start_time * 1e-3) / length
+    ellipse_names = list(deck.ellipses)
+    regions = list(deck.regions.values())
+    issues = []
+    for k in np.flatnonzero(d0 > 0.0):
+        e, g = model.pairs[k]
+        ellipse = deck.ellipses[ellipse_names[e]]
+        region_name, segment_name = model.segment_names[g]
+        region = regions[int(model.segments[g, L.SG_REGION])]
+        limit = model.segments[g, L.SG_LIMIT] / length
+        reach = material_reach(deck, ellipse.material) + material_reach(deck, region.material)
+        start = (f"ellipse {ellipse_names[e]!r} starts {d0[k]:.3g} {unit} deep in segment {segment_name!r} of "
+                 f"{region_name!r}")
+        if d0[k] > limit:
+            msg = (f"{start}, beyond its penetration limit {limit:.3g} {unit} (card 410 field 4): the contact "
+                   "is taken as false (Module 5) and the body passes through the surface; move the occupant "
+                   "out of the region (cards 301-303, mvma2d.positioning) or raise the limit")
+        elif reach > 0 and d0[k] > reach:
+            msg = (f"{start}, deeper than its materials reach ({reach:.3g} {unit}: "
+                   f"{ellipse.material or 'rigid'} and {region.material or 'rigid'}): the contact force at the "
+                   "start is extrapolated beyond the loading curves; move the occupant out of the region "
+                   "(cards 301-303, mvma2d.positioning)")
+        else:
+            continue
+        issues.append(DeckIssue(msg, severity="warning"))
+    return issues
 
 
 def _default_penetration_limits(model, q0, linkage, vehicle0, t0, travel):

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import time as _time
 import warnings
@@ -9,12 +10,13 @@ from collections.abc import Callable
 
 import numpy as np
 
+from mvma2d.contact_pack import start_penetrations
 from mvma2d.core import integrate as ci
 from mvma2d.core import layout as L
 from mvma2d.core import materials as cmat
 from mvma2d.deck.model import JOINT_NAMES, Deck
 from mvma2d.deck.validate import validate
-from mvma2d.errors import DeckError, DeckWarning, SimulationError
+from mvma2d.errors import DeckError, DeckIssue, DeckWarning, SimulationError
 from mvma2d.pack import Model, pack, vehicle_at
 from mvma2d.results.result import Result
 
@@ -135,6 +137,15 @@ class KernelRun:
                self.material_state, self.rec_contact)
 
 
+def start_issues(deck: Deck, file: str | None = None) -> list[DeckIssue]:
+    """Warnings about the starting position that only the packed model can tell (a checked deck):
+    an ellipse deeper in a surface than its penetration limit or its materials' reach."""
+    model = pack(deck)
+    vehicle0 = vehicle_history(model, np.array([model.time.start]))[0]
+    return [dataclasses.replace(i, file=file) for i in
+            start_penetrations(deck, model.contacts, model.q0, model.linkage, vehicle0)]
+
+
 def simulate(deck: Deck, *, progress: Callable[[float], None] | None = None) -> Result:
     """Run a simulation.
 
@@ -182,6 +193,8 @@ def simulate(deck: Deck, *, progress: Callable[[float], None] | None = None) -> 
     if missing:
         warnings.warn("this version of mvma2d does not simulate " + ", ".join(missing) + ": the occupant moves "
                       "without them, under gravity, its joints and its contacts only", DeckWarning, stacklevel=2)
+    for issue in start_penetrations(deck, contacts, model.q0, model.linkage, vehicle[0]):
+        warnings.warn(DeckWarning(issue.message), stacklevel=2)
     if deck.ellipses and deck.regions and contacts.pairs.shape[0] == 0:
         warnings.warn("no ellipse may touch any region: card 106 lists no ellipse-region pair and card 102 "
                       "field 5 (0) reads the list as the allowed pairs", DeckWarning, stacklevel=2)
