@@ -62,6 +62,19 @@ def test_a_run_stopped_within_its_first_3_ms_gives_every_table(monkeypatch):
     assert severity.loc["chest 3 ms clip [g]", "value"] != severity.loc["chest 3 ms clip [g]", "value"]  # NaN
 
 
+def test_a_run_that_fails_in_its_first_step_gives_every_table_from_its_one_record():
+    """Found by the fuzz test: the filtered categories took the step from the record's first two
+    times, and a run that ran away in its first step has one."""
+    deck = mvma2d.load_deck(EXAMPLE_1)
+    deck.joints[2].resistance.elastic = 3.4e16  # upper spine spring: runs away at once
+    with pytest.raises(mvma2d.SimulationError, match="run away") as caught:
+        mvma2d.simulate(deck)
+    result = caught.value.result
+    assert len(result.step_time) == 1
+    _every_category_is_a_table_or_a_reason(result)
+    assert len(result.table(7)) == 1
+
+
 def test_ctrl_c_in_mvma2d_run_writes_the_partial_result_and_exits_130(monkeypatch, tmp_path, capsys):
     monkeypatch.setattr(sim, "CHUNK", 50)
     _interrupt_after(monkeypatch, 2)

@@ -75,7 +75,7 @@ def filter_settings(result) -> tuple[float, float, int, str] | None:
     if out.cutoff_frequency <= 0 or out.termination_frequency <= 0 or out.filter_weights <= 0:
         raise ValueError("filtered categories need card 1004: cut-off and termination frequencies and "
                          "the number of weights")
-    nyquist = 0.5 / (result.step_time[1] - result.step_time[0])
+    nyquist = 0.5 / (result.deck.controls.integration_step * 1e-3)  # the deck's step: a record may hold one
     if out.cutoff_frequency >= nyquist:
         return None
     n = max(1, (int(out.filter_weights) - 1) // 2)
@@ -91,7 +91,7 @@ def filtered_body_axis_accelerations(result) -> dict[str, np.ndarray]:
     if settings is None:   # the cut-off is above what the step resolves: nothing to remove
         return raw
     cutoff, termination, n, extension = settings
-    dt = result.step_time[1] - result.step_time[0]
+    dt = result.deck.controls.integration_step * 1e-3
     out = {}
     for name, v in raw.items():
         f = martin_graham(v[:, :2], dt, cutoff, termination, n, extension)

@@ -109,6 +109,18 @@ def test_a_run_of_too_many_steps_is_refused_with_its_memory(example_1):
         mvma2d.simulate(deck)
 
 
+@pytest.mark.parametrize("name, field", [("output_step", 8), ("plot_step", 9)])
+def test_an_output_step_longer_than_the_run_is_refused(example_1, name, field):
+    """Found by the fuzz test: output_step = 3.19e252 passed as a whole multiple of the step and
+    overflowed the kernel's integer."""
+    deck = copy.deepcopy(example_1)
+    setattr(deck.controls, name, 3.1946063969680777e+252)
+    assert _errors(deck) == [f"card 101, field {field}: error: {name.replace('_', ' ')} 3.19461e+252 ms is "
+                             "longer than the run (200 ms): nothing after the start would be recorded"]
+    with pytest.raises(mvma2d.DeckError, match="longer than the run"):
+        mvma2d.simulate(deck)
+
+
 @pytest.mark.parametrize("change, says", [
     (lambda o: setattr(o, "femur_sensor_position", 30.0), "femur sensor 30 from the hip lies beyond the knee"),
     (lambda o: setattr(o, "femur_sensor_mass", 1.0), "femur sensor mass 1 exceeds the upper legs' mass"),
