@@ -103,10 +103,12 @@ class _Checker:
                 if step <= 0 or abs(ratio - round(ratio)) > 1e-9 * max(1.0, ratio):
                     self.add(f"{name.replace('_', ' ')} {step:g} ms: expected a positive whole multiple of the "
                              f"integration step {c.integration_step:g} ms", w, 101, fld)
+                elif ratio > MAX_STEPS:  # more steps than any run takes: an integer the kernel cannot hold
+                    self.add(f"{name.replace('_', ' ')} {step:g} ms is {ratio:.3g} integration steps, more than "
+                             f"the {MAX_STEPS:,} a run may take", w, 101, fld)
                 elif step > (c.end_time - c.start_time) * (1 + 1e-12):
-                    self.add(f"{name.replace('_', ' ')} {step:g} ms is longer than the run "
-                             f"({c.end_time - c.start_time:g} ms): nothing after the start would be recorded",
-                             w, 101, fld)
+                    self.warn(f"{name.replace('_', ' ')} {step:g} ms is longer than the run "
+                              f"({c.end_time - c.start_time:g} ms): only the start will be recorded", w, 101, fld)
 
     def controls(self):
         c = self.deck.controls

@@ -110,15 +110,19 @@ def test_a_run_of_too_many_steps_is_refused_with_its_memory(example_1):
 
 
 @pytest.mark.parametrize("name, field", [("output_step", 8), ("plot_step", 9)])
-def test_an_output_step_longer_than_the_run_is_refused(example_1, name, field):
+def test_an_output_step_of_more_steps_than_any_run_is_refused(example_1, name, field):
     """Found by the fuzz test: output_step = 3.19e252 passed as a whole multiple of the step and
-    overflowed the kernel's integer."""
+    overflowed the kernel's integer. A step merely longer than the run is a warning."""
     deck = copy.deepcopy(example_1)
     setattr(deck.controls, name, 3.1946063969680777e+252)
     assert _errors(deck) == [f"card 101, field {field}: error: {name.replace('_', ' ')} 3.19461e+252 ms is "
-                             "longer than the run (200 ms): nothing after the start would be recorded"]
-    with pytest.raises(mvma2d.DeckError, match="longer than the run"):
+                             "3.19e+252 integration steps, more than the 2,000,000 a run may take"]
+    with pytest.raises(mvma2d.DeckError, match="more than the 2,000,000"):
         mvma2d.simulate(deck)
+    setattr(deck.controls, name, 300.0)
+    assert _errors(deck) == []
+    assert any(f"{name.replace('_', ' ')} 300 ms is longer than the run (200 ms): only the start" in i.message
+               for i in validate(deck) if i.severity == "warning")
 
 
 @pytest.mark.parametrize("change, says", [
