@@ -161,7 +161,12 @@ def cmd_report(args) -> int:
     from mvma2d import DeckError, load_result
     from mvma2d.deck.validate import validate
     from mvma2d.io.cards import read_cards
+    from mvma2d.output_folder import INCOMPLETE
 
+    if (Path(args.result).parent / INCOMPLETE).exists():
+        print(f"{Path(args.result).parent}: an earlier run was interrupted while moving its files into place; "
+              f"{Path(args.result).name} is whole but may be from the run before it: run the deck again to "
+              "complete the folder", file=sys.stderr)
     try:
         result = load_result(args.result)
     except (OSError, ValueError, DeckError) as exc:

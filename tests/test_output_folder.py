@@ -147,3 +147,19 @@ def test_files_an_earlier_run_wrote_and_this_one_does_not_are_removed(tmp_path):
         (staging / "a.txt").write_text("a2")
     assert _files(out) == {"a.txt": b"a2", "mine.txt": b"the user's"}
     assert of.manifest_names(out) == {"a.txt"}
+
+
+def test_report_from_a_folder_marked_incomplete_says_so(tmp_path, capsys):
+    """The marker an interrupted move leaves is recognised by report as well as by run."""
+    deck = mvma2d.load_deck(DECKS / "free_fall.dat")
+    deck.controls.end_time = 5.0
+    folder = tmp_path / "run"
+    folder.mkdir()
+    mvma2d.simulate(deck).save(folder / "result.npz")
+    (folder / of.INCOMPLETE).write_text("an mvma2d run was moving its files into place\n")
+    target = tmp_path / "a_file"
+    target.write_text("x")
+    assert main(["report", str(folder / "result.npz"), "--out", str(target)]) == 1  # stops at the folder check
+    err = capsys.readouterr().err
+    assert "was interrupted while moving its files into place; result.npz is whole but may be from the run " \
+           "before it" in err
