@@ -1,10 +1,12 @@
 """The line-printer stick figure (cards 1500-1502, slides 12-12 and 13-17) as text."""
 
 import copy
+import dataclasses
 import math
 import re
 import warnings
 
+import numpy as np
 import pytest
 
 import mvma2d
@@ -17,6 +19,7 @@ from mvma2d.plot.printer_plot import (
     printer_plot,
     printer_plot_deck,
     printer_plot_text,
+    raster,
 )
 from tests.conftest import DECKS
 
@@ -171,3 +174,24 @@ def test_plot_from_the_input_alone():
     short = copy.deepcopy(deck)
     short.controls.end_time = 1.0
     assert printer_plot_deck(deck) == printer_plot(mvma2d.simulate(short), [0.0])[0]
+
+
+def test_a_segment_far_larger_than_the_page_is_drawn_where_it_crosses_it():
+    """Found by the fuzz test: a 241174 in DASH segment (a field typed into the wrong columns) was
+    sampled along its whole length, 500 000 points a frame; the part on the page is all that is drawn."""
+    deck = _deck()
+    geo = deck_geometry(deck)
+    frame = fit_frame(0.0, 100.0, 60.0, -20.0, 100, 40)
+    far = np.array([[10.0, 10.0], [10.0 + 241174.0, 10.0 + 0.25 * 241174.0]])  # slope 1/4, off the page
+    geo = dataclasses.replace(geo, ellipses=[], segments=[(0, far)])
+    rows = [''.join(r) for r in raster(geo, frame)]
+    cells = [(r, c) for r, row in enumerate(rows) for c, ch in enumerate(row) if ch == "A"]
+    assert cells
+    for r, c in cells:  # each marked cell lies on the line (its centre within a cell diagonal of it)
+        x = frame.x_left + (c + 0.5) * frame.dx
+        z = frame.z_top + (r + 0.5) * frame.dz
+        distance = abs(0.25 * (x - 10.0) - (z - 10.0)) / math.hypot(0.25, 1.0)
+        assert distance <= math.hypot(frame.dx, frame.dz), (r, c)
+    # and it is drawn from its start to the page's right edge
+    assert frame.cell(10.0, 10.0) in cells
+    assert max(c for _, c in cells) == frame.width - 1

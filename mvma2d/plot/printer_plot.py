@@ -186,9 +186,34 @@ def geometry(model, q: np.ndarray, vehicle_row: np.ndarray, time_s: float, lengt
 def _line(grid, frame: Frame, p0, p1, ch: str) -> None:
     c0 = ((p0[0] - frame.x_left) / frame.dx, (p0[1] - frame.z_top) / frame.dz)
     c1 = ((p1[0] - frame.x_left) / frame.dx, (p1[1] - frame.z_top) / frame.dz)
+    clipped = _clip(c0, c1, len(grid[0]), len(grid))
+    if clipped is None:
+        return
+    c0, c1 = clipped
     n = int(math.ceil(2 * max(abs(c1[0] - c0[0]), abs(c1[1] - c0[1])))) + 1
     for u in np.linspace(0.0, 1.0, n + 1):
         _put(grid, int(math.floor(c0[1] + u * (c1[1] - c0[1]))), int(math.floor(c0[0] + u * (c1[0] - c0[0]))), ch)
+
+
+def _clip(c0, c1, width: int, height: int):
+    """The part of the line c0-c1 (cell coordinates: column, row) inside the grid, or None.
+
+    Liang-Barsky: a segment far larger than the page (a deck's 241174 in) is sampled only
+    where it can be drawn.
+    """
+    lo, hi = 0.0, 1.0
+    dx, dz = c1[0] - c0[0], c1[1] - c0[1]
+    for p, q in ((-dx, c0[0]), (dx, width - c0[0]), (-dz, c0[1]), (dz, height - c0[1])):
+        if p == 0.0:
+            if q < 0.0:
+                return None
+        elif p < 0.0:
+            lo = max(lo, q / p)
+        else:
+            hi = min(hi, q / p)
+    if lo > hi:
+        return None
+    return (c0[0] + lo * dx, c0[1] + lo * dz), (c0[0] + hi * dx, c0[1] + hi * dz)
 
 
 def _put(grid, row: int, col: int, ch: str) -> None:
