@@ -306,11 +306,11 @@ def cmd_convert(args) -> int:
         return 1
     try:
         save_deck(deck, args.output, overwrite=args.force)
-    except FileExistsError as exc:
+    except (FileExistsError, DeckError) as exc:
         print(exc, file=sys.stderr)
         return 1
-    except DeckError as exc:
-        print(exc, file=sys.stderr)
+    except OSError as exc:
+        print(f"{args.output}: cannot write the deck: {exc.strerror}", file=sys.stderr)
         return 1
     print(f"wrote {args.output}")
     return 0

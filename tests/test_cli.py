@@ -3,7 +3,7 @@
 import pandas as pd
 import pytest
 
-from mvma2d.cli import main
+from mvma2d.cli import INTERRUPTED, main
 from mvma2d.output_folder import MANIFEST
 from tests.conftest import DECKS
 
@@ -75,6 +75,27 @@ def test_convert_both_ways_and_never_overwrites(tmp_path, capsys):
     assert "exists" in capsys.readouterr().err
     assert main(["convert", str(toml), str(back), "--force"]) == 0
     assert main(["echo", str(toml)]) == 0
+
+
+def test_convert_into_a_missing_folder_is_a_message(tmp_path, capsys):
+    assert main(["convert", EXAMPLE_1, str(tmp_path / "no" / "ex1.toml")]) == 1
+    assert "cannot write the deck: No such file or directory" in capsys.readouterr().err
+
+
+def test_an_interrupted_convert_leaves_the_users_earlier_file(tmp_path, monkeypatch):
+    """save_deck writes beside the file and renames: a kill mid-write cannot truncate the user's deck."""
+    import mvma2d.io.decks as decks
+
+    target = tmp_path / "mine.toml"
+    target.write_text("# my deck, edited by hand\n")
+
+    def dies(src, dst):
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(decks.os, "replace", dies)
+    assert main(["convert", EXAMPLE_1, str(target), "--force"]) == INTERRUPTED
+    assert target.read_text() == "# my deck, edited by hand\n"
+    assert [p.name for p in tmp_path.iterdir()] == ["mine.toml"]
 
 
 def test_missing_file_is_a_message_not_a_traceback(tmp_path, capsys):

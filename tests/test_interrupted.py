@@ -6,7 +6,7 @@ import importlib
 import pytest
 
 import mvma2d
-from mvma2d.cli import INTERRUPTED, main
+from mvma2d.cli import INTERRUPTED, main, output_names
 from tests.conftest import DECKS
 
 EXAMPLE_1 = DECKS / "tutorial_example_1.dat"
@@ -73,6 +73,20 @@ def test_a_run_that_fails_in_its_first_step_gives_every_table_from_its_one_recor
     assert len(result.step_time) == 1
     _every_category_is_a_table_or_a_reason(result)
     assert len(result.table(7)) == 1
+
+
+def test_mvma2d_run_of_a_run_that_stops_in_its_first_3_ms_writes_what_it_has_and_exits_1(tmp_path, capsys):
+    """Issue 12: the partial result's tables raised and mvma2d run printed a traceback."""
+    deck = mvma2d.load_deck(EXAMPLE_1)
+    deck.joints[2].resistance.elastic = 3.4e16
+    path = mvma2d.save_deck(deck, tmp_path / "runaway.toml")
+    out = tmp_path / "run"
+    assert main(["run", str(path), "--out", str(out)]) == 1
+    err = capsys.readouterr().err
+    assert "simulation stopped: the solution has run away; at t = 0 ms" in err and "Traceback" not in err
+    saved = mvma2d.load_result(out / "result.npz")
+    assert not saved.completed and len(saved.step_time) == 1
+    assert set(output_names(saved, False)) <= {p.name for p in out.iterdir()}
 
 
 def test_ctrl_c_in_mvma2d_run_writes_the_partial_result_and_exits_130(monkeypatch, tmp_path, capsys):

@@ -8,6 +8,7 @@ dataclasses and reports each mistake by its key path.
 from __future__ import annotations
 
 import difflib
+import functools
 import math
 import types
 import typing
@@ -57,8 +58,7 @@ def _build(tp, data, path, found):
         if not isinstance(data, dict):
             found.append((path, f"expected a table of fields, got {_show(data)}"))
             return tp()
-        hints = typing.get_type_hints(tp)
-        meta = {f.name: f.metadata for f in fields(tp)}
+        hints, meta = _fields_of(tp)
         kwargs = {}
         for key, value in data.items():
             where = _join(path, key)
@@ -119,6 +119,12 @@ def _build(tp, data, path, found):
             return ""
         return data
     raise TypeError(f"unsupported field type {tp!r} at {path}")  # a bug in the model, not in input
+
+
+@functools.cache
+def _fields_of(tp):
+    """A dataclass's resolved field types and metadata, by name (resolving hints is slow)."""
+    return typing.get_type_hints(tp), {f.name: f.metadata for f in fields(tp)}
 
 
 def _join(path, key):

@@ -2,7 +2,9 @@
 
 from __future__ import annotations
 
+import os
 import re
+import tempfile
 import warnings
 from pathlib import Path
 
@@ -105,11 +107,20 @@ def save_deck(deck: Deck, path, *, overwrite: bool = False) -> Path:
     """Write a deck: TOML for a ``.toml`` suffix, 80-column cards otherwise.
 
     Refuses to replace an existing file unless ``overwrite`` is true, and to
-    round numbers that do not fit eight columns (save as TOML instead).
+    round numbers that do not fit eight columns (save as TOML instead). The
+    text goes to a temporary file beside ``path``, renamed over it only when
+    whole: an interrupted save leaves the earlier file as it was.
     """
     path = Path(path)
     if path.exists() and not overwrite:
         raise FileExistsError(f"{path} exists; pass overwrite=True (or --force) to replace it")
     text = deck_text(deck, "toml" if path.suffix.lower() == ".toml" else "cards")
-    path.write_text(text, encoding="utf-8")
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".partial")
+    try:
+        with os.fdopen(fd, "w", encoding="utf-8") as fh:
+            fh.write(text)
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
     return path

@@ -95,8 +95,6 @@ def _key_lines(text: str) -> dict[str, int]:
                 lines.setdefault(table, number)
                 counts[table] = counts.get(table, -1) + 1
                 table = f"{table}[{counts[table]}]"
-            elif table in counts:
-                table = f"{table}[{counts[table]}]"
             lines.setdefault(table, number)
             continue
         key = _KEY.match(line)
