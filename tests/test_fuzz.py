@@ -4,8 +4,9 @@ or a damaged file would: a field, a line or bytes changed.
 Every case must end in a :class:`DeckError`, a :class:`SimulationError` or a result (with
 :class:`DeckWarning` warnings at most), never another exception; ``mvma2d check`` must agree
 with ``load_deck``; a result (complete or partial) must give every category's table or the
-reason it cannot, and its printout. ``mvma2d run`` is fuzzed on fewer cases (it writes
-figures): exit 0 only with a complete folder, never a traceback.
+reason it cannot, and its printout. Mutated output decks (cards 1000-1600) are applied to a
+saved result as ``mvma2d report --output-deck`` does. ``mvma2d run`` is fuzzed on fewer cases
+(it writes figures): exit 0 only with a complete folder, never a traceback.
 
 ``MVMA2D_FUZZ_CASES`` sets the cases per strategy (default 60; the run test takes a twentieth); the
 cases are the same on every run unless ``MVMA2D_FUZZ_RANDOM`` is set.
@@ -15,6 +16,7 @@ The deadline is a bound on a hung or runaway case, not a speed test.
 from __future__ import annotations
 
 import contextlib
+import copy
 import io
 import os
 import tempfile
@@ -30,6 +32,8 @@ from hypothesis import strategies as st
 
 import mvma2d
 from mvma2d.cli import main, output_names
+from mvma2d.deck.validate import validate
+from mvma2d.io.cards import read_cards
 from mvma2d.io.text import write_toml
 from mvma2d.printout import printout
 from tests.conftest import DECKS
@@ -269,6 +273,48 @@ def test_fuzzed_decks_end_in_a_deck_error_a_simulation_error_or_a_result(strateg
     case()
     print(f"\n{strategy}: {sum(counts.values())} cases: {counts}")
     assert sum(counts.values()) >= CASES // 2  # the strategy really produced cases
+
+
+@st.composite
+def output_deck(draw):
+    """Example 1's output deck (cards 1000-1600) with one to three fields replaced, as ``report`` takes it."""
+    lines = CARD_TEXT[NAMES[0]].splitlines()
+    lines = lines[next(k for k, line in enumerate(lines) if line[72:80].strip() == "1000"):]
+    for _ in range(draw(st.integers(1, 3))):
+        k = draw(st.integers(1, len(lines) - 1))
+        f = draw(st.integers(1, 9))
+        line = lines[k].ljust(80)
+        lines[k] = line[:8 * (f - 1)] + draw(FIELD_VALUES).rjust(8)[:8] + line[8 * f:]
+    return "\n".join(lines) + "\n"
+
+
+def test_fuzzed_output_decks_on_a_saved_result_give_tables_or_deck_errors():
+    """What ``mvma2d report --output-deck`` does with a mutated output deck: read, validate against the
+    result's deck, then every category and the printout (two defects found this way: a category range
+    1-99999999 filled the memory, a HIC interval between two steps raised)."""
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", mvma2d.DeckWarning)
+        deck = mvma2d.load_deck(DECKS / NAMES[0])
+        deck.controls.end_time = 60.0
+        base = mvma2d.simulate(deck)
+    counts: dict[str, int] = {}
+
+    @FUZZ
+    @given(output_deck())
+    def case(text):
+        read = read_cards(text, "output.dat")
+        deck = copy.deepcopy(base.deck)
+        deck.output = read.deck.output
+        errors = [i for i in [*read.issues, *validate(deck, source=read.source)] if i.severity == "error"]
+        how = "deck error" if errors else "tables"
+        if not errors:
+            result = copy.copy(base)
+            result.deck = deck
+            _check_result(result)
+        counts[how] = counts.get(how, 0) + 1
+
+    case()
+    print(f"\noutput decks: {sum(counts.values())} cases: {counts}")
 
 
 @pytest.mark.parametrize("strategy", ["card field", "toml field"])

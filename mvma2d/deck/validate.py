@@ -443,6 +443,9 @@ class _Checker:
                          1003, fld)
         if o.hic_end > 0 and o.hic_end <= o.hic_start:
             self.add(f"HIC interval {o.hic_start:g}-{o.hic_end:g} ms: the end must come after the start", w, 1003, 2)
+        elif o.hic_end > 0 and o.hic_end - o.hic_start < c.integration_step:
+            self.add(f"HIC interval {o.hic_start:g}-{o.hic_end:g} ms is shorter than the integration step "
+                     f"{c.integration_step:g} ms: it holds no pulse to measure", w, 1003, 2)
         if o.hic_start > 0 and o.hic_start >= c.end_time:
             self.add(f"HIC interval starts at {o.hic_start:g} ms, after the run ends ({c.end_time:g} ms)", w, 1003, 1)
         leg, leg_mass = self.deck.body.upper_leg_length, self.deck.body.masses[4]

@@ -751,6 +751,8 @@ def parse_category_list(text: str) -> list[int]:
             lo, hi = int(a), int(b)
             if lo > hi:
                 raise ValueError(f"range {part!r} runs backwards")
+            if lo < 0 or hi > 50:  # before expanding it: 1-99999999 would fill the memory
+                raise ValueError(f"range {part!r} reaches outside 0-50")
             out.extend(range(lo, hi + 1))
         else:
             out.append(int(float(part)))

@@ -122,6 +122,9 @@ def _severity_rows(result, values) -> pd.DataFrame:
     chest = values["chest"][:, 2] / g
     rows = []
     for label, window in (("HIC", None), ("HIC15", 0.015), ("HIC36", 0.036)):
+        if span.sum() < 2:  # the card 1003 interval holds under two recorded steps: no HIC to compute
+            rows.append((f"head {label}", np.nan, np.nan, np.nan))
+            continue
         h = hic(t[span], head[span], window)
         rows.append((f"head {label}", h.value, h.t1 * 1e3, h.t2 * 1e3))
     rows.append(("head severity index", severity_index(t, head), np.nan, np.nan))

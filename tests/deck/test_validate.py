@@ -130,6 +130,8 @@ def test_an_output_step_of_more_steps_than_any_run_is_refused(example_1, name, f
     (lambda o: setattr(o, "femur_sensor_mass", 1.0), "femur sensor mass 1 exceeds the upper legs' mass"),
     (lambda o: (setattr(o, "hic_start", 80.0), setattr(o, "hic_end", 40.0)), "HIC interval 80-40 ms: the end"),
     (lambda o: setattr(o, "hic_start", 300.0), "starts at 300 ms, after the run ends"),
+    (lambda o: (setattr(o, "hic_start", 59.0), setattr(o, "hic_end", 59.5)),
+     "HIC interval 59-59.5 ms is shorter than the integration step 1 ms"),
     (lambda o: setattr(o, "hic_end", float("nan")), "output.hic_end: error: nan: expected a finite number"),
     (lambda o: o.categories.append(99), "category 99: expected 0 to 50"),
     (lambda o: o.type_a.append(m.TypeAComparison(category=99, column=1)), "card 1300, field 1: error: category 99"),

@@ -83,6 +83,12 @@ def test_category_list_with_ranges():
         parse_category_list("51")
 
 
+def test_a_category_range_beyond_50_is_refused_before_it_is_expanded():
+    """Found by fuzzing output decks: '1-99999999' on card 1001 filled the memory (MemoryError)."""
+    with pytest.raises(ValueError, match="reaches outside 0-50"):
+        parse_category_list("0, 1-99999999")
+
+
 # --------------------------------------------------------- round trips ----
 @pytest.mark.parametrize("path", TUTORIAL_DECKS, ids=lambda p: p.name)
 def test_tutorial_decks_round_trip_through_cards(path):

@@ -1,5 +1,6 @@
 """Category 6: head, chest and pelvis accelerations along the body axes."""
 
+import copy
 import math
 import warnings
 
@@ -169,3 +170,14 @@ def test_a_comparison_of_a_column_the_table_lacks_says_so_in_its_table():
     assert a["variable"].iloc[0].startswith("no column 500 in category 10")
     assert a["variable"].iloc[1] == result.table(10).columns[1]
     assert result.table(44)["first"].iloc[0].startswith("no column 500 in category 10")
+
+
+def test_a_hic_interval_holding_one_step_gives_nan_not_an_error(free_fall):
+    """Found by fuzzing output decks: a card 1003 interval between two steps raised from hic()."""
+    r = copy.copy(free_fall)
+    r.deck = copy.deepcopy(free_fall.deck)
+    r.deck.output.hic_start, r.deck.output.hic_end = 59.0, 59.5
+    hic = r.table(8).set_index("measure")
+    for label in ("HIC", "HIC15", "HIC36"):
+        assert math.isnan(hic.loc[f"head {label}", "value"])
+    assert hic.loc["head severity index", "value"] > 0  # the other measures are the whole run's
