@@ -187,11 +187,11 @@ def test_a_segment_far_larger_than_the_page_is_drawn_where_it_crosses_it():
     rows = [''.join(r) for r in raster(geo, frame)]
     cells = [(r, c) for r, row in enumerate(rows) for c, ch in enumerate(row) if ch == "A"]
     assert cells
-    for r, c in cells:  # each marked cell lies on the line (its centre within a cell diagonal of it)
+    for r, c in cells:  # each marked cell is one the line crosses: its centre within half a diagonal
         x = frame.x_left + (c + 0.5) * frame.dx
         z = frame.z_top + (r + 0.5) * frame.dz
         distance = abs(0.25 * (x - 10.0) - (z - 10.0)) / math.hypot(0.25, 1.0)
-        assert distance <= math.hypot(frame.dx, frame.dz), (r, c)
+        assert distance <= 0.5 * math.hypot(frame.dx, frame.dz) * (1 + 1e-9), (r, c)
     # and it is drawn from its start to the page's right edge
     assert frame.cell(10.0, 10.0) in cells
     assert max(c for _, c in cells) == frame.width - 1

@@ -278,9 +278,6 @@ class _Checker:
         self.compatibility(name, mat)
 
     def curve(self, name, curve, where):
-        if not curve.points and not curve.polynomial:
-            self.add(f"curve {name!r} ({curve.role}) has no points", where)
-            return
         xs = [p[0] for p in curve.points]
         self.increasing(xs, f"curve {name!r} ({curve.role.replace('_', '-')}) deflections", where, None, 3)
         if curve.role in ("g_ratio", "r_ratio"):

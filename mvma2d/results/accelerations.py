@@ -121,12 +121,10 @@ def _severity_rows(result, values) -> pd.DataFrame:
     head = values["head"][:, 2] / g
     chest = values["chest"][:, 2] / g
     rows = []
+    measurable = span.sum() >= 2  # a card 1003 interval holding under two recorded steps has no HIC
     for label, window in (("HIC", None), ("HIC15", 0.015), ("HIC36", 0.036)):
-        if span.sum() < 2:  # the card 1003 interval holds under two recorded steps: no HIC to compute
-            rows.append((f"head {label}", np.nan, np.nan, np.nan))
-            continue
-        h = hic(t[span], head[span], window)
-        rows.append((f"head {label}", h.value, h.t1 * 1e3, h.t2 * 1e3))
+        h = hic(t[span], head[span], window) if measurable else None
+        rows.append((f"head {label}", *((h.value, h.t1 * 1e3, h.t2 * 1e3) if h else (np.nan,) * 3)))
     rows.append(("head severity index", severity_index(t, head), np.nan, np.nan))
     for c, what in enumerate(("frontal (A-P)", "vertical (S-I)", "resultant")):   # Figure 12-9 items 12-14
         rows.append((f"chest {what} severity index", severity_index(t, values["chest"][:, c] / g), np.nan, np.nan))
