@@ -66,10 +66,11 @@ def _tables(deck):
 def _curve(path, curve, roles, found):
     if curve.role not in roles:
         found.append((f"{path}.role", f"{curve.role!r}: expected {' or '.join(roles)} here"))
+    what = f"the {curve.role.replace('_', '-')} curve"
     if curve.points and curve.polynomial:
-        found.append((path, "has both points and a polynomial; give one of them"))
+        found.append((path, f"{what} has both points and a polynomial; give one of them"))
     elif not curve.points and not curve.polynomial:
-        found.append((path, "has no points and no polynomial"))
+        found.append((path, f"{what} has no points and no polynomial"))
     for k, point in enumerate(curve.points):
         if len(point) != 2:
             found.append((f"{path}.points[{k}]", f"expected a (deflection, value) pair, got {len(point)} "

@@ -101,9 +101,9 @@ def test_a_segment_with_no_motion_is_refused_not_given_another_segments(plain):
 
 @pytest.mark.parametrize("change, key, says", [
     (lambda d: first(d, "ratio_curves").pop(), "ratio_curves.CGR", "expected a G-ratio and an R-ratio curve, got 1"),
-    (lambda d: first(d, "curves").__setitem__("points", []), "curves.CSTAT", "has no points and no polynomial"),
+    (lambda d: first(d, "curves").__setitem__("points", []), "curves.CSTAT", "the static curve has no points and no polynomial"),
     (lambda d: first(d, "curves").__setitem__("polynomial", [1.0]), "curves.CSTAT",
-     "has both points and a polynomial; give one of them"),
+     "the static curve has both points and a polynomial; give one of them"),
     (lambda d: first(d, "curves").__setitem__("role", "g_ratio"), "curves.CSTAT.role",
      "'g_ratio': expected static or spike here"),
     (lambda d: d.__setitem__("muscles", {"hipp": {"a1": 1.0}}), "muscles.hipp",
