@@ -5,6 +5,8 @@ Public API::
     deck = mvma2d.load_deck("decks/tutorial_example_1.dat")   # card deck or TOML
     result = mvma2d.simulate(deck)
     result.table(1)            # category 1, Vehicle Response, as a DataFrame
+    result.energy()            # the energy account and its residual
+    mvma2d.check_step(deck)    # does halving the integration step change the result?
     result.to_csv("out/")
     result.save("run.npz"); mvma2d.load_result("run.npz")
     mvma2d.save_deck(deck, "example1.toml")
@@ -15,7 +17,8 @@ from mvma2d.errors import DeckError, DeckIssue, DeckWarning, ResultFileError, Si
 from mvma2d.io.decks import load_deck, save_deck
 from mvma2d.results.result import Result, load_result
 from mvma2d.simulate import simulate
+from mvma2d.step_check import check_step
 
 __version__ = "0.1.0"
 __all__ = ["Deck", "DeckError", "DeckIssue", "DeckWarning", "ResultFileError", "SimulationError", "Result",
-           "load_deck", "save_deck", "simulate", "load_result", "__version__"]
+           "load_deck", "save_deck", "simulate", "check_step", "load_result", "__version__"]

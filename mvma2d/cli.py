@@ -80,7 +80,8 @@ def cmd_run(args) -> int:
 
 
 #: files every run writes besides the category tables and figures
-FIXED_NAMES = ("stick_figures.png", "45_printer_plots.txt", "printout.txt", "summary.txt", "result.npz")
+FIXED_NAMES = ("energy_account.csv", "stick_figures.png", "45_printer_plots.txt", "printout.txt", "summary.txt",
+               "result.npz")
 
 
 def output_names(result, gif: bool) -> list[str]:
@@ -209,6 +210,13 @@ def summary(result, deck_path) -> str:
     lines.append(f"{c.start_time:g} to {c.end_time:g} ms, integration step {c.integration_step:g} ms, "
                  f"output every {c.output_step:g} ms; solver time {result.wall_time * 1e3:.3f} ms")
     lines.append("status: " + ("completed" if result.completed else f"stopped: {result.message}"))
+    if len(result.time):
+        from mvma2d.results.energy import energy_account
+        from mvma2d.results.occupant import unit
+        from mvma2d.results.tables import display_system
+
+        lines.append(energy_account(result).describe(*reversed(unit(
+            "energy", display_system(result.deck, None), result.gravity))))
     if result.deck.three_belt or result.deck.advanced_belt or result.deck.airbag:
         lines.append("note: this version of mvma2d does not yet compute belts or the airbag; the occupant "
                      "moves under gravity, its joints and its contacts only")
@@ -278,7 +286,17 @@ def cmd_check(args) -> int:
     errors = sum(i.severity == "error" for i in issues)
     warns = len(issues) - errors
     print(f"{path}: {errors} error{'s' * (errors != 1)}, {warns} warning{'s' * (warns != 1)}")
-    return 1 if errors else 0
+    if errors:
+        return 1
+    if args.step:
+        from mvma2d.step_check import check_step
+
+        step = deck.controls.integration_step
+        print(f"step check: {step:g} ms against {step / 2:g} ms (and {step / 4:g} ms if they differ)")
+        found = check_step(deck)
+        print(found.report(deck.controls.units))
+        return 0 if found.recommended is not None else 2
+    return 0
 
 
 def cmd_echo(args) -> int:
@@ -337,6 +355,9 @@ def main(argv=None) -> int:
     p.set_defaults(func=cmd_report)
     p = sub.add_parser("check", help="list every error and warning in a deck")
     p.add_argument("deck")
+    p.add_argument("--step", action="store_true",
+                   help="also run the deck at its integration step and half of it (a quarter if they differ) and "
+                        "say whether contacts and the energy account have converged (exit status 2 if not)")
     p.set_defaults(func=cmd_check)
     p = sub.add_parser("echo", help="print the input echo (Figure 13-15)")
     p.add_argument("deck")

@@ -96,8 +96,9 @@ def contact_model(deck: Deck, q0: np.ndarray, linkage: np.ndarray, vehicle0: np.
     ellipses = np.zeros((len(ellipse_names), L.N_CONTACT_ELLIPSE))
     for k, name in enumerate(ellipse_names):
         el = deck.ellipses[name]
-        ellipses[k] = [el.link - 1, el.x * length, el.z * length, el.semi_axis_along * length,
-                       el.semi_axis_across * length, material_row(el.material), el.friction_class - 1]
+        ellipses[k, :L.CE_TANGENT_MASS] = [el.link - 1, el.x * length, el.z * length, el.semi_axis_along * length,
+                                           el.semi_axis_across * length, material_row(el.material),
+                                           el.friction_class - 1]
     segment_names: list[tuple[str, str]] = []
     rows: list[list[float]] = []
     motion: list[list[float]] = []
@@ -146,12 +147,47 @@ def contact_model(deck: Deck, q0: np.ndarray, linkage: np.ndarray, vehicle0: np.
     controls[[L.CC_LARGEST, L.CC_SMALLEST, L.CC_ITERATIONS, L.CC_RIGID_REGION, L.CC_RIGID_BODY]] = [
         shared.largest, shared.smallest, shared.limit, shared.rigid_region_stiffness, shared.rigid_body_stiffness]
     controls[L.CC_FRICTION_SPEED] = c.friction_speed_threshold * units.to_si("velocity", system)
+    controls[L.CC_STEP] = step
+    ellipses[:, L.CE_TANGENT_MASS] = tangent_masses(ellipses, q0, linkage)
     model = ContactModel(np.ascontiguousarray(ellipses), segments, motion_arr, motion_start,
                          np.asarray(pairs, dtype=np.int64).reshape(-1, 2),
                          np.asarray(body_pairs, dtype=np.int64).reshape(-1, 2), friction, mats.materials,
                          mats.curves, mats.points, controls, ellipse_names, segment_names, mats.rows)
     _default_penetration_limits(model, q0, linkage, vehicle0, t0, impact_speed * step)
     return model
+
+
+def tangent_masses(ellipses: np.ndarray, q0: np.ndarray, linkage: np.ndarray, samples: int = 16) -> np.ndarray:
+    """Least effective mass [kg] of a point of each ellipse, over its outline and every direction.
+
+    A force F along the unit vector t at the point p of the linkage accelerates p along t
+    as a mass ``1 / (t' J_p M^-1 J_p' t)`` would; the least over t is ``1 / lambda_max``
+    of the 2 x 2 matrix ``J_p M^-1 J_p'``. Taken at the start posture (as the joints' friction
+    bound is) over ``samples`` points of the outline, it sets the ramp width the step can
+    integrate (:func:`mvma2d.core.contact.stable_friction_speed`).
+    """
+    M = np.empty((L.NQ, L.NQ))
+    cl.mass_matrix(linkage, q0, np.zeros(L.NQ), M, np.empty(L.NQ))
+    Minv = np.linalg.inv(M)
+    pos = np.empty((cl.NP, 2))
+    jac = np.zeros((cl.NP, 2, L.NQ))
+    cl.kinematics(linkage, q0, np.zeros(L.NQ), pos, jac, np.empty((cl.NP, 2)))
+    out = np.empty(ellipses.shape[0])
+    for e in range(ellipses.shape[0]):
+        body = int(ellipses[e, L.CE_BODY])
+        th = q0[L.TH1 + body]
+        along = cl.AXIS_SIGN[body] * np.array([math.cos(th), -math.sin(th)])
+        across = cl.AXIS_SIGN[body] * np.array([math.sin(th), math.cos(th)])
+        least = math.inf
+        for phi in np.linspace(0.0, 2 * math.pi, samples, endpoint=False):
+            p = pos[body] + (ellipses[e, L.CE_XI] + ellipses[e, L.CE_ALONG] * math.cos(phi)) * along \
+                + (ellipses[e, L.CE_ZETA] + ellipses[e, L.CE_ACROSS] * math.sin(phi)) * across
+            J = np.zeros((2, L.NQ))  # rows: J_p' e_x, J_p' e_z
+            ci.add_body_force(body, pos[body, 0], pos[body, 1], p[0], p[1], 1.0, 0.0, jac, J[0])
+            ci.add_body_force(body, pos[body, 0], pos[body, 1], p[0], p[1], 0.0, 1.0, jac, J[1])
+            least = min(least, 1.0 / np.linalg.eigvalsh(J @ Minv @ J.T)[-1])
+        out[e] = least
+    return out
 
 
 def initial_deflections(model: ContactModel, q0: np.ndarray, linkage: np.ndarray, vehicle0: np.ndarray,

@@ -14,6 +14,7 @@ from mvma2d.contact_pack import ContactModel, contact_model
 from mvma2d.core import layout as L
 from mvma2d.core import linkage as cl
 from mvma2d.core import vehicle as cv
+from mvma2d.core.contact import FRICTION_RAMP_LIMIT
 from mvma2d.deck import units
 from mvma2d.deck.model import MUSCLE_SITES, Deck, Muscle, Table
 
@@ -214,12 +215,6 @@ def force_model(deck: Deck, q0: np.ndarray) -> ForceModel:
         h_time, h_value, h_start = np.zeros(0), np.zeros(0), np.zeros(3, dtype=np.int64)
     return ForceModel(joints, neck, shoulder, muscles, m_time, m_value, m_start, reference, head,
                       h_time, h_value, h_start)
-
-
-#: largest damping rate times step allowed to a joint's friction ramp alone; RK4 is
-#: stable to 2.79 on the negative real axis, and two ramps on one light body
-#: (the middle torso) double the rate of their shared mode
-FRICTION_RAMP_LIMIT = 0.5
 
 
 def stable_friction_thresholds(linkage: np.ndarray, joints: np.ndarray, q0: np.ndarray, step: float):

@@ -14,10 +14,13 @@ from mvma2d.contact_pack import start_penetrations
 from mvma2d.core import integrate as ci
 from mvma2d.core import layout as L
 from mvma2d.core import materials as cmat
+from mvma2d.core.contact import FRICTION_RAMP_LIMIT
+from mvma2d.deck import units
 from mvma2d.deck.model import JOINT_NAMES, Deck
 from mvma2d.deck.validate import validate
 from mvma2d.errors import DeckError, DeckIssue, DeckWarning, SimulationError
 from mvma2d.pack import Model, pack, vehicle_at
+from mvma2d.results.energy import RESIDUAL_LIMIT, EnergyAccount, energy_account
 from mvma2d.results.result import Result
 
 __all__ = ["simulate"]
@@ -95,6 +98,54 @@ def _warn_widened_friction(deck: Deck, model: Model) -> None:
             "step keeps more of the given ramp): " + "; ".join(widened)), stacklevel=3)
 
 
+def _warn_widened_contact_friction(deck: Deck, model: Model, contacts: np.ndarray) -> None:
+    """Say, in one warning, which contacts' friction ramps the step widened, and to what.
+
+    The kernel widens a ramp at each evaluation (:func:`mvma2d.core.contact.stable_friction_speed`);
+    the widths here are recomputed from the recorded normal forces and deflections, so they are
+    those at the output times.
+    """
+    c = model.contacts
+    n = c.pairs.shape[0]
+    if n == 0 or contacts.shape[0] == 0:
+        return
+    record = contacts[:, :n]
+    e, g = c.pairs[:, 0], c.pairs[:, 1]
+    f = c.friction[c.ellipses[e, L.CE_CLASS].astype(int), c.segments[g, L.SG_CLASS].astype(int)]
+    d = np.nan_to_num(record[:, :, L.CO_DEFLECTION])
+    mu = f[:, 0] + f[:, 1] * d + f[:, 2] * d * d
+    normal = np.nan_to_num(record[:, :, L.CO_NORMAL])
+    ramp = np.maximum(mu * normal, 0.0) * model.time.step / (FRICTION_RAMP_LIMIT * c.ellipses[e, L.CE_TANGENT_MASS])
+    widest = ramp.max(axis=0)
+    card = c.controls[L.CC_FRICTION_SPEED]
+    system = deck.controls.units
+    to_deck = 1.0 / units.to_si("velocity", system)
+    label = units.label("velocity", system)
+    names = c.interaction_names()
+    widened = [f"{names[k][0]} on {names[k][1]} / {names[k][2]} {card * to_deck:g} -> {widest[k] * to_deck:.4g} "
+               f"{label}" for k in np.argsort(-widest) if widest[k] > card * (1 + 1e-12)]
+    if widened:
+        warnings.warn(DeckWarning(
+            f"contact friction ramps too steep for a {deck.controls.integration_step:g} ms step under their normal "
+            "forces: their speed thresholds (card 102 field 7) are widened so the explicit step stays stable and "
+            "friction does not flip sign from step to step (a smaller integration step keeps more of the given "
+            "ramp); the widest at an output time: " + "; ".join(widened)), stacklevel=3)
+
+
+def _warn_energy_residual(deck: Deck, account: EnergyAccount) -> None:
+    """Say when the step lost or made more than RESIDUAL_LIMIT of the energy put in."""
+    fraction, residual, t = account.worst()
+    if fraction > RESIDUAL_LIMIT:
+        system = deck.controls.units
+        factor = units.to_si("energy", system)
+        warnings.warn(DeckWarning(
+            f"the energy account misses by {residual / factor:.4g} {units.label('energy', system)} at "
+            f"{t * 1e3:g} ms, {100 * fraction:.3g} % of the energy put in by then (more than "
+            f"{100 * RESIDUAL_LIMIT:g} %): the {deck.controls.integration_step:g} ms integration step (card 101 field 7) "
+            f"does not resolve this run; 'mvma2d check DECK --step' compares it with half the step "
+            f"(Result.energy() shows the account)"), stacklevel=3)
+
+
 class KernelRun:
     """The core's state and record arrays for one run of a packed model, and the call that advances it.
 
@@ -110,10 +161,10 @@ class KernelRun:
         self.contact = model.contacts.kernel_arrays()
         n_contacts = model.contacts.n_interactions
         n_out = tc.n_steps // tc.output_every + 1
-        self.y = np.zeros(ci.NY)
+        self.y = np.zeros(ci.state_size(n_contacts))
         self.y[:L.NQ] = model.q0
         self.y[L.NQ:2 * L.NQ] = model.qd0
-        self.rec_y = np.full((n_out, ci.NY), np.nan)
+        self.rec_y = np.full((n_out, self.y.shape[0]), np.nan)
         self.rec_qdd = np.full((n_out, L.NQ), np.nan)
         self.rec_el = np.full((n_out, L.N_ELEMENT), np.nan)
         self.mu = np.full((tc.n_steps + 1, L.N_MU), np.nan)
@@ -125,6 +176,19 @@ class KernelRun:
         self.contact_state[:, L.CS_SPLIT] = -1.0  # no previous split to start the first search from
         self.material_state = np.zeros((2 * n_contacts, cmat.N_MATERIAL_STATE))
         self.rec_contact = np.full((n_out, n_contacts, L.N_CONTACT_OUT), np.nan)
+
+    def histories(self, reached: int) -> dict:
+        """The histories of a Result, for steps 0 to ``reached`` (the last step recorded)."""
+        tc = self.model.time
+        rows = reached // tc.output_every + 1 if reached >= 0 else 0
+        y = self.rec_y[:rows]
+        return {
+            "step_time": step_times(self.model)[:reached + 1], "step_vehicle": self.vehicle_half[::2][:reached + 1],
+            "mu": self.mu[:reached + 1], "q": y[:, :L.NQ], "qd": y[:, L.NQ:2 * L.NQ],
+            "energy": y[:, 2 * L.NQ:2 * L.NQ + L.N_ENERGY],
+            "contact_energy": y[:, 2 * L.NQ + L.N_ENERGY:].reshape(rows, len(self.contact_state), L.N_CONTACT_ENERGY),
+            "qdd": self.rec_qdd[:rows], "elements": self.rec_el[:rows], "contacts": self.rec_contact[:rows],
+        }
 
     def advance(self, first: int, last: int) -> None:
         """Integration steps ``first`` to ``last - 1`` (recording as they go)."""
@@ -227,15 +291,13 @@ def simulate(deck: Deck, *, progress: Callable[[float], None] | None = None) -> 
     failed = status[0] != L.ST_OK or bool(message)
     at = int(status[1]) if failed else tc.n_steps       # the step reached (or that failed)
     reached = at if (not failed or status[3]) else at - 1  # the last step recorded
-    rows = reached // tc.output_every + 1 if reached >= 0 else 0
-    histories = {
-        "step_time": times[:reached + 1], "step_vehicle": vehicle[:reached + 1], "mu": run.mu[:reached + 1],
-        "q": run.rec_y[:rows, :L.NQ], "qd": run.rec_y[:rows, L.NQ:2 * L.NQ], "energy": run.rec_y[:rows, 2 * L.NQ:],
-        "qdd": run.rec_qdd[:rows], "elements": run.rec_el[:rows], "contacts": run.rec_contact[:rows],
-    }
+    histories = run.histories(reached)
     _warn_incompatible_unloading(model, run.material_state)
+    _warn_widened_contact_friction(deck, model, histories["contacts"])
     result = Result(deck, histories, model.gravity, tc.output_every, wall_time=wall,
                     meta={"compile_time": compile_time})
+    if len(histories["q"]):
+        _warn_energy_residual(deck, energy_account(result, model))
     if failed:
         t_ms = times[at] * 1e3
         if interrupted:

@@ -124,7 +124,10 @@ def test_acceleration_editing_sets_small_values_to_zero(deck):
 
 def test_csv_reads_back_with_titles_on_top(result, tmp_path):
     paths = result.to_csv(tmp_path)
-    assert len(paths) == len(result.categories) > 20
+    assert len(paths) == len(result.categories) + 1 > 20   # and the energy account
+    assert paths[-1].name == "energy_account.csv"
+    energy = pd.read_csv(paths[-1], comment="#")
+    assert list(energy.columns) == list(result.energy().columns)
     assert paths[0].name == "00_formatted_printout_of_input_quantities.csv"
     path = paths[1]
     assert path.name == "01_vehicle_response.csv"

@@ -353,6 +353,37 @@ def friction_coefficient(mu0, mu1, mu2, d):
     return max(mu0 + d * (mu1 + mu2 * d), 0.0)
 
 
+#: largest damping rate times step allowed to one friction ramp (joint or contact); RK4 is
+#: stable to 2.79 on the negative real axis, and two ramps on one light body (the middle
+#: torso) double the rate of their shared mode
+FRICTION_RAMP_LIMIT = 0.5
+
+
+@jit
+def stable_friction_speed(threshold, friction_limit, step, mass):
+    """The ramp width [m/s] to use: the card's, or the narrowest the explicit step can integrate.
+
+    Below its threshold V the ramp is a damper of rate ``mu N / V`` on a point of effective
+    mass ``m``; RK4 at step ``dt`` keeps it stable and free of step-to-step sign flips only if
+    ``mu N dt / (V m) <= FRICTION_RAMP_LIMIT``, so V is widened to ``mu N dt / (LIMIT m)``
+    when the card's is narrower (as the joints' ramps are, ``pack.stable_friction_thresholds``).
+
+    Parameters
+    ----------
+    threshold : float
+        Card 102 field 7, ``friction_speed_threshold`` [m/s].
+    friction_limit : float
+        ``mu N`` at this evaluation [N].
+    step : float
+        Integration step [s].
+    mass : float
+        Least effective mass of the ellipse's points [kg] (``CE_TANGENT_MASS``).
+    """
+    if mass <= 0.0 or step <= 0.0:
+        return threshold
+    return max(threshold, friction_limit * step / (FRICTION_RAMP_LIMIT * mass))
+
+
 @jit
 def friction_force(mu, normal, slide, threshold):
     """Friction on the ellipse along the segment tangent ``t`` [N].

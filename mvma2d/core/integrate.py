@@ -1,8 +1,26 @@
 """The Runge-Kutta loop: forces on the linkage, accelerations, fixed steps, recording.
 
-State ``y = (q, qd, E)``: the 14 coordinates, their rates and the energies
-absorbed by friction, viscous and muscle dampers (integrated with the motion,
-so that energy balances close to integration accuracy). Path-dependent state
+State ``y = (q, qd, E, C)``: the 14 coordinates, their rates, the energies
+absorbed by the dampers and the work of each force element (``E_*``), and
+three energies of each contact interaction (``EC_*``), all integrated with the
+motion so that the energy account closes to integration accuracy.
+
+The energy account is kept in the vehicle frame (origin ``r_0``, pitch rate
+``w``, angular acceleration ``alpha``). A vehicle-fixed point at ``r`` moves
+with ``v_v(r) = v_0 + w R (r - r_0)``, ``R (x, z) = (z, -x)``, and accelerates
+with ``a_v(r) = a_0 + alpha R (r - r_0) - w^2 (r - r_0)``. The linkage moving
+rigidly with the vehicle has rates ``qd_v`` (X2, Z2 at ``v_v(r_2)``, every
+angle at ``w``, LN, xs, zs fixed), so ``u = qd - qd_v`` gives every point's
+velocity relative to the vehicle as ``J_p u``. With ``T_rel = u' M u / 2``,
+``M qdd + h = Q`` and the point masses ``m_p`` and inertias ``I_b``::
+
+    dT_rel/dt = Q' u - sum_p m_p a_v(r_p) . J_p u - alpha sum_b I_b u_b
+
+``Q' u`` splits into the power of gravity, of each joint, muscle, the neck,
+the shoulder, the head force and each contact (normal, friction and moving
+region parts); the last two terms are the inertial load, the vehicle's work.
+The residual ``T_rel(t) - T_rel(0) - sum W(t)`` is then what the step lost
+or made (:mod:`mvma2d.results.energy`). Path-dependent state
 (joint-stop and shoulder maxima, muscle dampers) is frozen during a step and
 updated once per accepted step from its end state, as the original did.
 """
@@ -16,11 +34,18 @@ from mvma2d.core import joints as jt
 from mvma2d.core import linkage as cl
 from mvma2d.core._jit import jit, jit_internal
 from mvma2d.core.layout import (
-    E_CONTACT_FRICTION,
     E_FRICTION,
+    E_GRAVITY_WORK,
+    E_HEAD_FORCE_WORK,
+    E_JOINT_WORK,
     E_MUSCLE,
+    E_MUSCLE_WORK,
     E_NECK_DAMPER,
+    E_NECK_WORK,
     E_SHOULDER_DAMPER,
+    E_SHOULDER_WORK,
+    E_SUPPLIED,
+    E_VEHICLE_WORK,
     E_VISCOUS,
     EL_JOINT,
     EL_MUSCLE_TENSION,
@@ -41,6 +66,7 @@ from mvma2d.core.layout import (
     MS_SHOULDER_EXCURSION,
     MS_SHOULDER_LINK,
     MU_ANGLES,
+    N_CONTACT_ENERGY,
     N_CONTACT_OUT,
     N_ELEMENT,
     N_ENERGY,
@@ -48,6 +74,7 @@ from mvma2d.core.layout import (
     N_JOINT_TORQUE,
     NJ,
     NQ,
+    P_INERTIA,
     P_MATRIX_BOUND,
     SH_RADIUS,
     ST_NECK,
@@ -58,11 +85,21 @@ from mvma2d.core.layout import (
     TH1,
     TH2,
     TH4,
+    THN,
+    UPPER_TORSO,
+    X2,
     XS,
+    Z2,
     ZS,
 )
+from mvma2d.core.vehicle import ALPHA, AX, AZ, OMEGA, VX, VZ, X, Z
 
-NY = 2 * NQ + N_ENERGY
+
+def state_size(n_interactions):
+    """Length of the state ``y`` for a model with ``n_interactions`` contact interactions."""
+    return 2 * NQ + N_ENERGY + N_CONTACT_ENERGY * n_interactions
+
+
 #: rates beyond these mean the solution has run away [rad/s, m/s]
 RUNAWAY_ANGULAR = 1.0e4
 RUNAWAY_LINEAR = 1.0e3
@@ -77,11 +114,47 @@ def _table(times, values, start, stop, t):
     return jt.muscle_activity(times[start:stop], values[start:stop], t)
 
 
+@jit
+def relative_rates(q, qd, pos, vrow, vehicle, u):
+    """``u = qd - qd_v``: the rates relative to the linkage moving rigidly with the vehicle."""
+    w = vehicle[vrow, OMEGA]
+    for k in range(NQ):
+        u[k] = qd[k]
+    u[X2] -= vehicle[vrow, VX] + w * (pos[UPPER_TORSO, 1] - vehicle[vrow, Z])
+    u[Z2] -= vehicle[vrow, VZ] - w * (pos[UPPER_TORSO, 0] - vehicle[vrow, X])
+    for b in range(8):
+        u[TH1 + b] -= w
+    u[THN] -= w
+
+
+@jit
+def inertial_load_power(lp, pos, jac, u, vrow, vehicle):
+    """Power [W] of the inertial load ``-m a_v(r)`` on every mass point and ``-I alpha`` on every body."""
+    w = vehicle[vrow, OMEGA]
+    alpha = vehicle[vrow, ALPHA]
+    power = 0.0
+    for p in range(cl.N_MASS_POINTS):
+        dx = pos[p, 0] - vehicle[vrow, X]
+        dz = pos[p, 1] - vehicle[vrow, Z]
+        ax = vehicle[vrow, AX] + alpha * dz - w * w * dx
+        az = vehicle[vrow, AZ] - alpha * dx - w * w * dz
+        vx = 0.0
+        vz = 0.0
+        for a in range(cl.N_COLUMNS[p]):
+            k = cl.COLUMNS[p, a]
+            vx += jac[p, 0, k] * u[k]
+            vz += jac[p, 1, k] * u[k]
+        power -= cl.point_mass(lp, p) * (ax * vx + az * vz)
+    for b in range(8):
+        power -= lp[P_INERTIA + b] * alpha * u[TH1 + b]
+    return power
+
+
 @jit_internal
 def derivatives(t, y, dy, lp, jrows, neck, shoulder, muscles, m_time, m_value, m_start,
                 reference, head, hf_time, hf_value, hf_start,
                 jstate, sstate, mstate, pos, jac, gam, M, Lf, h, Q, psi, psid, comp, elements, record,
-                rp, Jp, gp, vrow, vehicle, contact, contact_state, material_state, contact_out):
+                rp, Jp, gp, u, vrow, vehicle, contact, contact_state, material_state, contact_out):
     """dy/dt at (t, y); returns (status, detail).
 
     ``vehicle[vrow]`` is the vehicle motion at ``t``; ``contact`` the arrays of
@@ -89,7 +162,8 @@ def derivatives(t, y, dy, lp, jrows, neck, shoulder, muscles, m_time, m_value, m
     whose outputs go to ``contact_out`` when ``record``.
 
     ``record`` fills ``elements`` with the element outputs (EL_* layout);
-    ``rp``, ``Jp``, ``gp`` are scratch for the point of the head force.
+    ``rp``, ``Jp``, ``gp`` are scratch for the point of the head force, ``u``
+    (14,) for the rates relative to the vehicle.
     ``reference`` holds each muscle site's deformation origin (its value at
     the start time) in MUSCLE_SITES order.
     """
@@ -108,18 +182,24 @@ def derivatives(t, y, dy, lp, jrows, neck, shoulder, muscles, m_time, m_value, m
         return ST_RUNAWAY, worst  # the coordinate furthest beyond its limit
     cl.kinematics(lp, q, qd, pos, jac, gam)
     cl.assemble(lp, jac, gam, qd, M, h)
+    ne = 2 * NQ
+    relative_rates(q, qd, pos, vrow, vehicle, u)
+    dy[ne + E_VEHICLE_WORK] = inertial_load_power(lp, pos, jac, u, vrow, vehicle)
     Q[:] = 0.0
     cl.add_gravity(lp, jac, Q)
+    gravity = 0.0
+    for k in range(NQ):
+        gravity += Q[k] * u[k]
+    dy[ne + E_GRAVITY_WORK] = gravity
+    supplied = max(gravity, 0.0) + max(dy[ne + E_VEHICLE_WORK], 0.0)
     ellipses, segments, motion, motion_start, pairs, body_pairs, friction, materials, curves, points, controls, \
         placed = contact
-    dy[2 * NQ + E_CONTACT_FRICTION] = 0.0
     if pairs.shape[0] + body_pairs.shape[0] > 0:
-        dy[2 * NQ + E_CONTACT_FRICTION] = ia.add_contact_forces(
+        supplied += ia.add_contact_forces(
             t, vrow, vehicle, q, qd, pos, jac, ellipses, segments, motion, motion_start, pairs, body_pairs,
             friction, materials, curves, points, controls, placed, contact_state, material_state, Q, contact_out,
-            record)
+            record, dy[ne + N_ENERGY:])
     cl.relative_angles(q, qd, psi, psid)
-    ne = 2 * NQ
     for j in range(NJ):
         if j < 2:
             total = jt.neck_joint_torques(jrows[j], jrows[JR_EXTENSION + j], psi[j], psid[j], jstate[j], comp[j])
@@ -131,6 +211,8 @@ def derivatives(t, y, dy, lp, jrows, neck, shoulder, muscles, m_time, m_value, m
         dy[ne + E_FRICTION + j] = jt.absorbed_power(comp[j, 2], psid[j])
         dy[ne + E_VISCOUS + j] = jt.absorbed_power(comp[j, 3], psid[j])
         dy[ne + E_MUSCLE + j] = jt.muscle_power(muscles[j], act, psi[j] - reference[j], mstate[j])
+        dy[ne + E_JOINT_WORK + j] = total * psid[j]
+        dy[ne + E_MUSCLE_WORK + j] = tm * psid[j]
         if record:
             for c in range(N_JOINT_TORQUE):
                 elements[EL_JOINT + N_JOINT_COMPONENTS * j + c] = comp[j, c]
@@ -144,12 +226,15 @@ def derivatives(t, y, dy, lp, jrows, neck, shoulder, muscles, m_time, m_value, m
     Q[LN] += spring + damper + tm
     dy[ne + E_NECK_DAMPER] = jt.absorbed_power(damper, qd[LN])
     dy[ne + E_MUSCLE + MS_NECK_AXIAL] = jt.muscle_power(muscles[MS_NECK_AXIAL], act, d, mstate[MS_NECK_AXIAL])
+    dy[ne + E_NECK_WORK] = (spring + damper) * qd[LN]
+    dy[ne + E_MUSCLE_WORK + MS_NECK_AXIAL] = tm * qd[LN]
     # shoulder excursion: springs, damper, the excursion muscle along s, the link muscle about theta_s
     xs, zs = q[XS], q[ZS]
     fxs, fzs, fxv, fzv = jt.shoulder_force(shoulder, xs, zs, qd[XS], qd[ZS], sstate)
     Q[XS] += fxs + fxv
     Q[ZS] += fzs + fzv
     dy[ne + E_SHOULDER_DAMPER] = -(fxv * qd[XS] + fzv * qd[ZS])
+    dy[ne + E_SHOULDER_WORK] = (fxs + fxv) * qd[XS] + (fzs + fzv) * qd[ZS]
     r = math.sqrt(xs * xs + zs * zs)
     te = 0.0
     tl = 0.0
@@ -176,6 +261,14 @@ def derivatives(t, y, dy, lp, jrows, neck, shoulder, muscles, m_time, m_value, m
         Q[ZS] += tl * xs / (r * r)
     dy[ne + E_MUSCLE + MS_SHOULDER_EXCURSION] = pe
     dy[ne + E_MUSCLE + MS_SHOULDER_LINK] = pl
+    we = 0.0
+    wl = 0.0
+    if r > _TINY:
+        we = te * (xs * qd[XS] + zs * qd[ZS]) / r
+        wl = tl * (xs * qd[ZS] - zs * qd[XS]) / (r * r)
+    dy[ne + E_MUSCLE_WORK + MS_SHOULDER_EXCURSION] = we
+    dy[ne + E_MUSCLE_WORK + MS_SHOULDER_LINK] = wl
+    dy[ne + E_HEAD_FORCE_WORK] = 0.0
     # force applied to the head (cards 605, 606)
     if head[HF_ON] != 0.0:
         fx = _table(hf_time, hf_value, hf_start[0], hf_start[1], t)
@@ -187,6 +280,12 @@ def derivatives(t, y, dy, lp, jrows, neck, shoulder, muscles, m_time, m_value, m
             s = math.sin(q[TH1])
             fx, fz = -(fx * c + fz * s), -(-fx * s + fz * c)
         cl.add_point_force(Jp, fx, fz, Q)
+        work = 0.0
+        for k in range(NQ):
+            work += (Jp[0, k] * fx + Jp[1, k] * fz) * u[k]
+        dy[ne + E_HEAD_FORCE_WORK] = work
+        supplied += max(work, 0.0)
+    dy[ne + E_SUPPLIED] = supplied
     if record:
         elements[EL_NECK_SPRING] = spring
         elements[EL_NECK_DAMPER] = damper
@@ -252,15 +351,16 @@ def update_path_state(t, dt, y, lp, jrows, shoulder, muscles, m_time, m_value, m
 @jit
 def _advance(first, last, t0, dt, output_every, y, lp, jrows, neck, shoulder, muscles, m_time, m_value, m_start,
              reference, head, hf_time, hf_value, hf_start, jstate, sstate, mstate, rec_y, rec_qdd, rec_el, mu,
-             status, pos, jac, gam, M, Lf, h, Q, psi, psid, comp, elements, rp, Jp, gp, k1, k2, k3, k4, ys,
+             status, pos, jac, gam, M, Lf, h, Q, psi, psid, comp, elements, rp, Jp, gp, u, k1, k2, k3, k4, ys,
              vehicle, contact, contact_state, material_state, rec_contact, contact_out):
     """The step loop of :func:`run`, on the scratch arrays it allocated."""
+    ny = y.shape[0]
     for s in range(first, last):
         t = t0 + s * dt
         is_output = s % output_every == 0
         code, detail = derivatives(t, y, k1, lp, jrows, neck, shoulder, muscles, m_time, m_value, m_start,
                                    reference, head, hf_time, hf_value, hf_start, jstate, sstate, mstate,
-                                   pos, jac, gam, M, Lf, h, Q, psi, psid, comp, elements, is_output, rp, Jp, gp,
+                                   pos, jac, gam, M, Lf, h, Q, psi, psid, comp, elements, is_output, rp, Jp, gp, u,
                                    2 * s, vehicle, contact, contact_state, material_state, contact_out)
         if code != ST_OK:  # step s is not recorded
             status[0], status[1], status[2], status[3] = code, s, detail, 0
@@ -275,7 +375,7 @@ def _advance(first, last, t0, dt, output_every, y, lp, jrows, neck, shoulder, mu
             mu[s, MU_ANGLES + p] = y[col]
         if is_output:
             row = s // output_every
-            for k in range(NY):  # element by element: a slice assignment may allocate
+            for k in range(ny):  # element by element: a slice assignment may allocate
                 rec_y[row, k] = y[k]
             for k in range(NQ):
                 rec_qdd[row, k] = k1[NQ + k]
@@ -294,27 +394,27 @@ def _advance(first, last, t0, dt, output_every, y, lp, jrows, neck, shoulder, mu
             frac = 0.5 if i < 2 else 1.0
             kprev = k1 if i == 0 else stages[i - 1]
             vrow = 2 * s + (1 if i < 2 else 2)  # vehicle rows are half steps apart
-            for k in range(NY):
+            for k in range(ny):
                 ys[k] = y[k] + frac * dt * kprev[k]
             # bool(False), not the literal False: one compiled derivatives serves both calls
             code, detail = derivatives(t + frac * dt, ys, stages[i], lp, jrows, neck, shoulder, muscles,
                                        m_time, m_value, m_start, reference, head, hf_time, hf_value, hf_start,
                                        jstate, sstate, mstate, pos, jac, gam, M, Lf, h, Q, psi, psid, comp,
-                                       elements, bool(False), rp, Jp, gp, vrow, vehicle, contact, contact_state,  # noqa: UP018
+                                       elements, bool(False), rp, Jp, gp, u, vrow, vehicle, contact, contact_state,  # noqa: UP018
                                        material_state, contact_out)
             if code != ST_OK:
                 status[0], status[1], status[2] = code, s, detail
                 return
-        for k in range(NY):
+        for k in range(ny):
             ys[k] = y[k] + dt / 6.0 * (k1[k] + 2.0 * k2[k] + 2.0 * k3[k] + k4[k])
-        for k in range(NY):
+        for k in range(ny):
             if not math.isfinite(ys[k]):
                 status[0], status[1], status[2] = ST_NONFINITE, s, k
                 return
         if ys[LN] <= 0.0:
             status[0], status[1], status[2] = ST_NECK, s, LN
             return
-        for k in range(NY):
+        for k in range(ny):
             y[k] = ys[k]
         update_path_state(t + dt, dt, y, lp, jrows, shoulder, muscles, m_time, m_value, m_start, reference,
                           jstate, sstate, mstate, psi, psid, pos, jac, gam, 2 * (s + 1), vehicle, contact,
@@ -332,7 +432,7 @@ def run(first, last, t0, dt, output_every, y, lp, jrows, neck, shoulder, muscles
     and ``material_state`` their path state, ``rec_contact`` (rows,
     interactions, N_CONTACT_OUT) the recorded contact outputs.
 
-    ``y`` (NY,) is advanced in place. Rows ``s // output_every`` of ``rec_y``
+    ``y`` (:func:`state_size`,) is advanced in place. Rows ``s // output_every`` of ``rec_y``
     (y), ``rec_qdd`` and ``rec_el`` are filled at output steps; ``mu[s]`` (9,)
     gets the inertial accelerations of the head and upper torso centres of
     mass and the hip joint (x, z each) and the head, upper torso and lower
@@ -358,13 +458,14 @@ def run(first, last, t0, dt, output_every, y, lp, jrows, neck, shoulder, muscles
     rp = np.empty(2)
     Jp = np.empty((2, NQ))
     gp = np.empty(2)
-    k1 = np.empty(NY)
-    k2 = np.empty(NY)
-    k3 = np.empty(NY)
-    k4 = np.empty(NY)
-    ys = np.empty(NY)
+    u = np.empty(NQ)
+    k1 = np.empty(y.shape[0])
+    k2 = np.empty(y.shape[0])
+    k3 = np.empty(y.shape[0])
+    k4 = np.empty(y.shape[0])
+    ys = np.empty(y.shape[0])
     _advance(first, last, t0, dt, output_every, y, lp, jrows, neck, shoulder, muscles, m_time, m_value, m_start,
              reference, head, hf_time, hf_value, hf_start, jstate, sstate, mstate, rec_y, rec_qdd, rec_el, mu,
-             status, pos, jac, gam, M, Lf, h, Q, psi, psid, comp, elements, rp, Jp, gp, k1, k2, k3, k4, ys,
+             status, pos, jac, gam, M, Lf, h, Q, psi, psid, comp, elements, rp, Jp, gp, u, k1, k2, k3, k4, ys,
              vehicle, contact, contact_state, material_state, rec_contact,
              np.zeros((contact_state.shape[0], N_CONTACT_OUT)))

@@ -37,11 +37,13 @@ from mvma2d.core.layout import (
     CC_RIGID_BODY,
     CC_RIGID_REGION,
     CC_SMALLEST,
+    CC_STEP,
     CE_ACROSS,
     CE_ALONG,
     CE_BODY,
     CE_CLASS,
     CE_MATERIAL,
+    CE_TANGENT_MASS,
     CE_XI,
     CE_ZETA,
     CO_DEFLECTION,
@@ -61,6 +63,10 @@ from mvma2d.core.layout import (
     CO_ZETA,
     CS_PENETRATION,
     CS_SPLIT,
+    EC_FRICTION,
+    EC_MOTION,
+    EC_NORMAL,
+    N_CONTACT_ENERGY,
     N_CONTACT_OUT,
     SG_CLASS,
     SG_EDGE,
@@ -219,8 +225,8 @@ def _split(materials, curves, points, m1, m2, k, d, contact_state, material_stat
 @jit
 def add_contact_forces(t, vrow, vehicle, q, qd, pos, jac, ellipses, segments, motion, motion_start, pairs,
                        body_pairs, friction, materials, curves, points, controls, placed, contact_state,
-                       material_state, Q, out, record):
-    """Add every contact force to the generalized forces ``Q``; returns the friction power [W].
+                       material_state, Q, out, record, power):
+    """Add every contact force to the generalized forces ``Q``; returns the moving regions' supplied power [W].
 
     Parameters
     ----------
@@ -250,9 +256,20 @@ def add_contact_forces(t, vrow, vehicle, q, qd, pos, jac, ellipses, segments, mo
         Generalized forces, added to.
     out : ndarray (n_pairs + n_body_pairs, N_CONTACT_OUT)
         Filled with each interaction's outputs (``CO_*``) when ``record``.
+    power : ndarray (N_CONTACT_ENERGY (n_pairs + n_body_pairs),)
+        Filled with each interaction's powers [W] (``EC_*``, relative to the vehicle): the
+        normal force times the deflection rate (into the materials), the friction force times
+        the sliding speed (absorbed) and the force times the velocity of the region's material
+        point less the vehicle's point at the contact point (a moving or inertial region's work
+        on the occupant; in a pitching vehicle also friction times pitch rate times deflection,
+        the frame turning across the deflected depth, which is small). For a segment ``F = -N n + T t`` and ``v_p - v_s = rate n + slide t``, so
+        their sum is exactly the contact force's power on the occupant relative to the vehicle,
+        ``F . (v_p - v_vehicle(p)) = -N rate + T slide + F . (v_s - v_vehicle(p))``.
     """
-    power = 0.0
+    supplied = 0.0
     n = pairs.shape[0]
+    x0, z0 = vehicle[vrow, X], vehicle[vrow, Z]
+    vx0, vz0, w0 = vehicle[vrow, VX], vehicle[vrow, VZ], vehicle[vrow, OMEGA]
     place_segments(t, vrow, vehicle, segments, motion, motion_start, placed)
     for k in range(n):
         d, px, pz, s, edge, tx, tz, nx, nz, rate, slide, th, gx, gz = _segment_geometry(
@@ -271,13 +288,23 @@ def add_contact_forces(t, vrow, vehicle, q, qd, pos, jac, ellipses, segments, mo
             normal = edge * force
             f = friction[int(ellipses[e, CE_CLASS]), int(segments[g, SG_CLASS])]
             mu = cc.friction_coefficient(f[0], f[1], f[2], d)
-            tangential = cc.friction_force(mu, normal, slide, controls[CC_FRICTION_SPEED])
-            power -= tangential * slide
+            ramp = cc.stable_friction_speed(controls[CC_FRICTION_SPEED], mu * normal, controls[CC_STEP],
+                                            ellipses[e, CE_TANGENT_MASS])
+            tangential = cc.friction_force(mu, normal, slide, ramp)
         fx = -normal * nx + tangential * tx
         fz = -normal * nz + tangential * tz
         body = int(ellipses[e, CE_BODY])
+        motion_power = 0.0
         if state == cc.PS_REAL:
             add_body_force(body, gx, gz, px, pz, fx, fz, jac, Q)
+            # the region's material point at s, less the vehicle's point at p (v_0 + w R(p - r_0))
+            vsx = (1.0 - s) * placed[g, 4] + s * placed[g, 6] - (vx0 + w0 * (pz - z0))
+            vsz = (1.0 - s) * placed[g, 5] + s * placed[g, 7] - (vz0 - w0 * (px - x0))
+            motion_power = fx * vsx + fz * vsz
+            supplied += max(motion_power, 0.0)
+        power[N_CONTACT_ENERGY * k + EC_NORMAL] = normal * rate
+        power[N_CONTACT_ENERGY * k + EC_FRICTION] = -tangential * slide
+        power[N_CONTACT_ENERGY * k + EC_MOTION] = motion_power
         if record:
             xi, zeta = body_coordinates(body, th, gx, gz, px, pz)
             _record(out, k, d if state == cc.PS_REAL else 0.0, d1, d2, rate, normal, tangential, s, px, pz,
@@ -299,12 +326,15 @@ def add_contact_forces(t, vrow, vehicle, q, qd, pos, jac, ellipses, segments, mo
             b2 = int(ellipses[e2, CE_BODY])
             add_body_force(b1, g1x, g1z, a1x, a1z, -force * nx, -force * nz, jac, Q)
             add_body_force(b2, g2x, g2z, a2x, a2z, force * nx, force * nz, jac, Q)
+        power[N_CONTACT_ENERGY * k + EC_NORMAL] = force * rate  # the pair's power on the two bodies, negated
+        power[N_CONTACT_ENERGY * k + EC_FRICTION] = 0.0
+        power[N_CONTACT_ENERGY * k + EC_MOTION] = 0.0
         if record:
             b1 = int(ellipses[e1, CE_BODY])
             xi, zeta = body_coordinates(b1, th1, g1x, g1z, a1x, a1z)
             _record(out, k, max(delta, 0.0), d1, d2, rate, force, 0.0, math.nan, a1x, a1z, xi, zeta, 1.0,
                     cc.PS_REAL if delta > 0.0 else cc.PS_CLEAR, -force * nx, -force * nz)
-    return power
+    return supplied
 
 
 @jit

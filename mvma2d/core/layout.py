@@ -114,15 +114,28 @@ N_JOINT_ROWS = 10
 HF_ON, HF_FRAME, HF_POINT_X, HF_POINT_Z = 0, 1, 2, 3   # switch, 0 inertial / 1 head axes, m, m
 N_HEAD_FORCE = 4
 
-# energies integrated with the motion (absorbed, J): friction and viscous at the
-# eight joints, the eleven muscle dampers, the neck and shoulder dampers
-E_FRICTION = 0
-E_VISCOUS = 8
-E_MUSCLE = 16
+# energies integrated with the motion [J] (the energy account, mvma2d.results.energy): what
+# the dampers absorbed (>= 0), then the work done on the occupant relative to the vehicle by
+# each force element, by gravity and by the vehicle's motion (the inertial load)
+E_FRICTION = 0           # absorbed by the friction of the eight joints
+E_VISCOUS = 8            # absorbed by their viscous dampers
+E_MUSCLE = 16            # absorbed by the eleven muscle dampers (MUSCLE_SITES order)
 E_NECK_DAMPER = 27
 E_SHOULDER_DAMPER = 28
-E_CONTACT_FRICTION = 29  # friction between ellipses and interior segments
-N_ENERGY = 30
+E_JOINT_WORK = 29        # work of each joint's resistance torque (elastic, stops, friction, viscous)
+E_MUSCLE_WORK = 37       # work of each muscle
+E_NECK_WORK = 48         # neck axial spring and damper
+E_SHOULDER_WORK = 49     # shoulder springs and damper
+E_HEAD_FORCE_WORK = 50   # head applied force (cards 605, 606)
+E_GRAVITY_WORK = 51      # gravity, relative to the vehicle
+E_VEHICLE_WORK = 52      # the inertial load of the vehicle's motion
+E_SUPPLIED = 53          # positive part of the work of gravity, the vehicle, the head force and moving regions
+N_ENERGY = 54
+# then, for each interaction (ellipse-segment pairs, then ellipse pairs), three more [J]
+EC_NORMAL = 0            # energy into the materials: normal force times deflection rate
+EC_FRICTION = 1          # absorbed by friction (>= 0)
+EC_MOTION = 2            # work of the region's own motion relative to the vehicle on the occupant
+N_CONTACT_ENERGY = 3
 
 # element outputs recorded at each output time
 EL_JOINT = 0            # 8 joints x (elastic, stop, friction, viscous, muscle) [N-m]
@@ -145,7 +158,8 @@ CE_XI, CE_ZETA = 1, 2       # centre from the body's centre of mass along and ac
 CE_ALONG, CE_ACROSS = 3, 4  # semi-axes parallel and perpendicular to the link line [m]
 CE_MATERIAL = 5             # row of the material arrays (core.materials)
 CE_CLASS = 6                # ellipse friction class 0-4
-N_CONTACT_ELLIPSE = 7
+CE_TANGENT_MASS = 7         # least effective mass of a point of the ellipse, any direction, at the start [kg]
+N_CONTACT_ELLIPSE = 8
 # interior line segment rows (cards 401, 402, 409-411)
 SG_EDGE = 0                 # edge constant lambda
 SG_SIGMA = 1                # material side sign, contact.material_side_sign at the start time
@@ -160,7 +174,8 @@ CC_LARGEST, CC_SMALLEST = 0, 1                # shared-deformation trial adjustm
 CC_ITERATIONS = 2                             # shared-deformation iteration limit
 CC_RIGID_REGION, CC_RIGID_BODY = 3, 4         # stiffness of rigid-rigid contacts [N/m]
 CC_FRICTION_SPEED = 5                         # sliding speed below which friction ramps [m/s]
-N_CONTACT_CONTROL = 6
+CC_STEP = 6                                   # integration step [s]: the friction ramp's stability bound
+N_CONTACT_CONTROL = 7
 # path state of each interaction (ellipse-segment pairs, then ellipse pairs)
 CS_PENETRATION = 0          # contact.PS_* (ellipse-segment pairs)
 CS_SPLIT = 1                # first element's share of the deflection at the last step [m]

@@ -115,7 +115,8 @@ _card(102, "submodel switches and solver controls", "general controls", [
     F(4, "ellipse_pair_interpretation", INTEGER, "defined", "switch", "Module 4 field"),
     F(5, "region_interpretation", INTEGER, "inferred", "switch", "Modules 4, 5 field; Example 1 lists allowed pairs with 0."),
     F(6, "body_contact", INTEGER, "defined", "switch", "Module 4 field"),
-    F(7, "friction_speed_threshold", NUMBER, "defined", "velocity", "Module 6-2 field, 10. in Example 1"),
+    F(7, "friction_speed_threshold", NUMBER, "defined", "velocity",
+      "Module 6-2 field, 10. in Example 1; widened where the step needs it (README, energy and friction)"),
     F(8, "matrix_error_bound", NUMBER, "confirmed", "ratio", "0.000001, the value slide 12-7 recommends"),
     F(9, "execution_time_limit", NUMBER, "inferred", "wall_time", "5. in Example 1"),
 ])

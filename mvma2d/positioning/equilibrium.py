@@ -261,6 +261,10 @@ def settle(evaluate: TimeZero, free, duration: float = 0.3) -> dict:
     deck = copy.deepcopy(evaluate.posture({}))
     deck.controls.end_time = deck.controls.start_time + duration * 1e3
     model = pack(deck)
+    # the card's contact friction ramps as given: settling seeks where the occupant rests, and a ramp
+    # widened for the step (core.contact.stable_friction_speed) lets stuck contacts creep away from
+    # it; kinetic damping removes whatever energy the steep ramp makes
+    model.contacts.ellipses[:, L.CE_TANGENT_MASS] = math.inf
     tc = model.time
     run = KernelRun(model, vehicle_history(model, tc.start + np.arange(2 * tc.n_steps + 1) * (0.5 * tc.step)))
     held = np.array([name not in free for name in COORDINATES])

@@ -19,7 +19,7 @@ from mvma2d.io.text import read_toml, write_toml
 from mvma2d.results import categories
 from mvma2d.results.tables import BUILDERS, display_system
 
-FORMAT_VERSION = 3  # 2: contact outputs (histories['contacts']); 3: the MU record's body angles
+FORMAT_VERSION = 4  # 2: contact outputs (histories["contacts"]); 3: the MU record's body angles; 4: the energy account
 
 
 @dataclass
@@ -128,6 +128,17 @@ class Result:
             raise KeyError(f"category {n} ({categories.TITLES[n]}): {reason}")
         return BUILDERS[n](self, display_system(self.deck, units), every_step)
 
+    def energy(self, *, units: str | None = None) -> pd.DataFrame:
+        """The energy account at the output times (:mod:`mvma2d.results.energy`).
+
+        Parameters
+        ----------
+        units : {None, 'english', 'metric', 'si'}
+            None takes the deck's output unit system. Time is in ms.
+        """
+        from mvma2d.results.energy import energy_table  # energy builds on the category tables
+        return energy_table(self, display_system(self.deck, units))
+
     def to_csv(self, folder, *, units: str | None = None) -> list[Path]:
         """Write one CSV per available category into ``folder``; return the paths.
 
@@ -145,6 +156,13 @@ class Result:
                 fh.write(f"# category {n}: {categories.TITLES[n]}\n")
                 self.table(n, units=units).to_csv(fh, index=False, float_format="%.10g")
             written.append(path)
+        path = folder / "energy_account.csv"
+        with path.open("w", encoding="utf-8", newline="") as fh:
+            for line in title_lines(self.deck):
+                fh.write(f"# {line}\n")
+            fh.write("# energy account (mvma2d.results.energy)\n")
+            self.energy(units=units).to_csv(fh, index=False, float_format="%.10g")
+        written.append(path)
         return written
 
     def save(self, path) -> Path:
@@ -171,6 +189,7 @@ HISTORY_SHAPES = {
     "q": ((L.NQ,), "rows"), "qd": ((L.NQ,), "rows"), "qdd": ((L.NQ,), "rows"),
     "energy": ((L.N_ENERGY,), "rows"), "elements": ((L.N_ELEMENT,), "rows"),
     "contacts": ((None, L.N_CONTACT_OUT), "rows"),   # None: one per interaction
+    "contact_energy": ((None, L.N_CONTACT_ENERGY), "rows"),
 }
 _META = {"format": int, "completed": bool, "message": str, "wall_time": (int, float), "gravity": (int, float),
          "output_every": int}

@@ -50,10 +50,10 @@ def integrate(m, qd0):
     tc = m.time
     f = m.forces
     n_out = tc.n_steps // tc.output_every + 1
-    y = np.zeros(ci.NY)
+    y = np.zeros(ci.state_size(0))
     y[:L.NQ] = m.q0
     y[L.NQ:2 * L.NQ] = qd0
-    rec_y = np.zeros((n_out, ci.NY))
+    rec_y = np.zeros((n_out, ci.state_size(0)))
     rec_qdd = np.zeros((n_out, L.NQ))
     rec_el = np.zeros((n_out, L.N_ELEMENT))
     mu = np.zeros((tc.n_steps + 1, L.N_MU))

@@ -109,7 +109,7 @@ def drop(r_ratio):
         Q = np.zeros(L.NQ)
         ia.add_contact_forces(t, 0, vehicle, q, qd, pos, jac, ellipses, segments, motion, start, pairs,
                               body_pairs, friction, materials, curves, points, controls, placed, contact_state,
-                              material_state, Q, out, True)
+                              material_state, Q, out, True, np.zeros(L.N_CONTACT_ENERGY))
         return np.array([y[2], y[3], Q[L.X2] / MASS, Q[L.Z2] / MASS + GRAVITY]), out[0].copy()
 
     y = np.array([0.0, FLOOR - RADIUS - DROP, 0.0, 0.0])
@@ -163,3 +163,61 @@ def test_rebound_energy_follows_the_r_ratio(r_ratio):
     # m g v dt ~ 2e-3 J of ~2 J; RK4 and the one-step-late state: < 0.5 %
     assert ke_out == pytest.approx(expected, rel=0.005)
     assert z[first] == pytest.approx(FLOOR - RADIUS, abs=2 * v_in * 1e-4)
+
+
+# ------------------------------------------------ a block sliding on a moving floor
+
+def test_a_block_sliding_to_rest_on_a_moving_floor_dissipates_its_relative_kinetic_energy():
+    """The circle of the drop test, rotation locked (a block), resting at its static deflection on
+    the floor of a vehicle moving at V: friction (mu = 0.5) drags it up to the floor's speed and
+    absorbs exactly its initial kinetic energy relative to the floor, m V^2 / 2; the floor, fixed
+    in the vehicle, does no work of its own relative to it (EC_MOTION); the power of the
+    normal force is zero throughout (no vertical motion)."""
+    from mvma2d.core.vehicle import FRAME_VEHICLE, VX
+
+    speed, mu = 2.0, 0.5   # m/s
+    model = list(drop_model(1.0))
+    ellipses, segments, motion, start, pairs, body_pairs, friction, materials, curves, points, controls = model
+    segments[0, L.SG_FRAME] = FRAME_VEHICLE
+    friction[0, 0, 0] = mu
+    controls[L.CC_FRICTION_SPEED] = 0.01     # m/s
+    controls[L.CC_STEP] = DT
+    ellipses[0, L.CE_TANGENT_MASS] = MASS    # the bound mu N dt / (0.5 m) = 1e-3 m/s leaves the ramp as given
+    placed = np.zeros((1, 8))
+    contact_state = np.zeros((1, L.N_CONTACT_STATE))
+    contact_state[:, L.CS_SPLIT] = -1.0
+    material_state = np.zeros((2, cm.N_MATERIAL_STATE))
+    vehicle = np.zeros((1, N_COLUMNS))
+    vehicle[0, VX] = speed   # the floor translates along itself: its line stays where it is
+    out = np.zeros((1, L.N_CONTACT_OUT))
+    pos = np.zeros((cl.NP, 2))
+    jac = np.zeros((cl.NP, 2, L.NQ))
+    jac[L.UPPER_TORSO, 0, L.X2] = jac[L.UPPER_TORSO, 1, L.Z2] = 1.0
+    power = np.zeros(L.N_CONTACT_ENERGY)
+
+    def rates(y):   # x, z, vx, vz, then the three contact energies
+        q = np.zeros(L.NQ)
+        qd = np.zeros(L.NQ)
+        q[[L.X2, L.Z2]] = y[0:2]
+        qd[[L.X2, L.Z2]] = y[2:4]
+        pos[L.UPPER_TORSO] = y[0:2]
+        Q = np.zeros(L.NQ)
+        ia.add_contact_forces(0.0, 0, vehicle, q, qd, pos, jac, ellipses, segments, motion, start, pairs,
+                              body_pairs, friction, materials, curves, points, controls, placed, contact_state,
+                              material_state, Q, out, True, power)
+        return np.array([y[2], y[3], Q[L.X2] / MASS, Q[L.Z2] / MASS + GRAVITY, *power])
+
+    settle = MASS * GRAVITY / STIFFNESS
+    y = np.array([0.0, FLOOR - RADIUS + settle, 0.0, 0.0, 0.0, 0.0, 0.0])
+    contact_state[0, L.CS_PENETRATION] = cc.PS_REAL
+    for _ in range(int(0.6 / DT)):   # mu g = 4.9 m/s^2: matched after 0.41 s
+        k1 = rates(y)
+        k2 = rates(y + DT / 2 * k1)
+        k3 = rates(y + DT / 2 * k2)
+        k4 = rates(y + DT * k3)
+        y = y + DT / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+    assert y[2] == pytest.approx(speed, abs=1e-6)           # moving with the floor
+    # the ramp's last creep leaves (0.01 m/s * exp(-mu g t / 0.01))^2: nothing; RK4 at 0.1 ms: ~1e-12
+    assert y[4 + L.EC_FRICTION] == pytest.approx(0.5 * MASS * speed ** 2, rel=1e-9)
+    assert y[4 + L.EC_MOTION] == pytest.approx(0.0, abs=1e-9)
+    assert y[4 + L.EC_NORMAL] == pytest.approx(0.0, abs=1e-9)

@@ -105,7 +105,7 @@ def test_a_newer_format(saved, tmp_path):
 
 
 @pytest.mark.parametrize("meta, says", [("{not json", "not valid JSON"), ("[1, 2]", "not a JSON object"),
-                                        ('{"format": 3}', "lacks 'completed'")])
+                                        ('{"format": 4}', "lacks 'completed'")])
 def test_a_damaged_meta_record(saved, tmp_path, meta, says):
     arrays = _arrays(saved)
     arrays["meta"] = np.array(meta)

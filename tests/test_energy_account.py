@@ -1,0 +1,221 @@
+"""The energy account (mvma2d.results.energy) and the contact friction bound (issue 13).
+
+Independent checks: the balance of a free linkage and of a drop on an elastic pad, whose
+residual must fall as the fourth power of the step to rounding (the account integrates every
+work with the motion, so only the step's own error is left); a heavily loaded frictional
+contact at 1 ms against the same deck at 0.05 ms and against the unbounded ramp; Example 1
+and Example 2 within 1 % of the energy put in at 1 ms and 0.25 ms (the issue's criterion).
+The purpose-built decks are Example 1's Hybrid II linkage of decks/free_fall.dat with one
+circle on the lower torso and a floor under it, built here so that every number is in view.
+"""
+
+import warnings
+
+import numpy as np
+import pytest
+
+import mvma2d
+from mvma2d.core import layout as L
+from mvma2d.core import linkage as cl
+from mvma2d.deck.model import (
+    Curve,
+    Ellipse,
+    FrictionPair,
+    Interaction,
+    Material,
+    Region,
+    Segment,
+    SegmentPosition,
+    Table,
+)
+from mvma2d.pack import pack
+from mvma2d.results.energy import RESIDUAL_LIMIT, energy_account
+from mvma2d.results.result import Result
+from mvma2d.simulate import KernelRun, vehicle_history
+from tests.conftest import DECKS
+
+IN = 0.0254      # m per inch
+IN_LB = 0.1129848290276167  # J per in-lb
+
+
+def tumbling(step):
+    """free_fall.dat's occupant set tumbling: every link, the neck and the shoulder moving."""
+    deck = mvma2d.load_deck(DECKS / "free_fall.dat")
+    deck.initial.angular_velocities = [200.0, -150.0, 100.0, 50.0, -300.0, 250.0, 400.0, -350.0, 120.0]  # deg/s
+    deck.initial.neck_length_rate = 2.0   # in/s
+    deck.initial.shoulder_x_rate = 3.0
+    deck.controls.integration_step = step
+    return deck
+
+
+def on_a_pad(step, *, drop=0.0, vertical=0.0, horizontal=0.0, mu=0.0, end=100.0):
+    """free_fall.dat's occupant with a 4 in circle on the lower torso (5000 lb/in, elastic: no
+    ratio curves) over a rigid floor ``drop`` in below it, in a vehicle accelerating at constant
+    ``vertical`` and ``horizontal`` g (z down: a negative vertical acceleration presses the floor
+    up into the occupant), friction ``mu`` between them; ``end`` ms long."""
+    deck = mvma2d.load_deck(DECKS / "free_fall.dat")
+    deck.controls.integration_step = step
+    deck.controls.output_step = 1.0
+    deck.controls.end_time = end
+    deck.ellipses["HIP"] = Ellipse(material="PAD", link=4, semi_axis_along=4.0, semi_axis_across=4.0)
+    deck.curves["PAD LOAD"] = Curve(polynomial=[5000.0])
+    deck.materials["PAD"] = Material(static_curve="PAD LOAD")
+    pos = np.empty((cl.NP, 2))
+    model = pack(deck)
+    cl.kinematics(model.linkage, model.q0, np.zeros(L.NQ), pos, np.zeros((cl.NP, 2, L.NQ)), np.empty((cl.NP, 2)))
+    x, z = pos[L.LOWER_TORSO] / IN
+    floor = z + 4.0 + drop
+    deck.regions["FLOOR"] = Region(segments=[Segment(
+        name="FLOOR", direction_factor=1 if floor > 0 else -1,   # is the origin (z = 0) above the floor?
+        motion=[SegmentPosition(xa=x - 40.0, za=floor, xb=x + 40.0, zb=floor)])])
+    deck.friction = [FrictionPair(1, 1, mu)]
+    deck.interactions = [Interaction("HIP", "FLOOR")]
+    deck.vehicle.horizontal = Table([0.0, end], [horizontal, horizontal])
+    deck.vehicle.vertical = Table([0.0, end], [vertical, vertical])
+    return deck
+
+
+def quiet(deck):
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", mvma2d.DeckWarning)
+        return mvma2d.simulate(deck)
+
+
+def pitching(deck):
+    """The deck in a vehicle that pitches (rad/s^2, starting at 2 rad/s) and accelerates both ways [g]."""
+    deck.vehicle.pitch = Table([0.0, 50.0, 100.0, 300.0], [0.0, 200.0, -300.0, 100.0])
+    deck.vehicle.horizontal = Table([0.0, 60.0, 300.0], [-20.0, 5.0, 0.0])
+    deck.vehicle.vertical = Table([0.0, 300.0], [3.0, -2.0])
+    deck.vehicle.pitch_rate0 = 2.0
+    return deck
+
+
+@pytest.mark.parametrize("deck, closes", [
+    (tumbling, 1e-9), (lambda s: on_a_pad(s, drop=6.0, end=300.0), 1e-8),
+    (lambda s: pitching(tumbling(s)), 1e-9), (lambda s: pitching(on_a_pad(s, drop=1.0, mu=0.5, end=300.0)), 1e-8)],
+    ids=["free linkage", "drop on an elastic pad", "free linkage, pitching vehicle",
+         "sliding on a pad, pitching vehicle"])
+def test_the_balance_closes_as_the_fourth_power_of_the_step(deck, closes):
+    worst = {step: energy_account(quiet(deck(step))).worst()[0] for step in (0.5, 0.25, 0.1)}
+    # RK4: a factor 16 per halving of the step while it resolves the motion (measured 16-43);
+    # at 0.1 ms 1e-11 to 4e-9 of the energy put in, near rounding of the sums
+    assert worst[0.5] / worst[0.25] > 10
+    assert worst[0.1] < closes
+
+
+def test_an_elastic_pad_gives_back_what_it_took():
+    a = energy_account(quiet(on_a_pad(0.1, drop=6.0, end=300.0)))
+    pad = a.elements["HIP on FLOOR normal"]
+    # it bounced off: out of contact the pad holds nothing (no G/R curves: unloading retraces loading)
+    # the 6 in fall of 163.5 lb releases 111 J; the pad takes 55 J at its deepest, the folding joints the rest
+    assert pad.max() > 40.0
+    assert abs(pad[-1]) < 1e-6 * pad.max()
+    assert a.sources["vehicle"] == pytest.approx(np.zeros_like(a.time), abs=1e-12)
+
+
+def kernel_run(deck, bounded=True):
+    """Run a deck through the core; ``bounded=False`` switches the friction ramp's bound off
+    (an effective mass of infinity), as the kernel ran before issue 13."""
+    model = pack(deck)
+    model_deck = deck
+    if not bounded:
+        model.contacts.ellipses[:, L.CE_TANGENT_MASS] = np.inf
+    tc = model.time
+    run = KernelRun(model, vehicle_history(model, tc.start + np.arange(2 * tc.n_steps + 1) * (0.5 * tc.step)))
+    run.advance(0, tc.n_steps + 1)
+    assert run.status[0] == L.ST_OK
+    run.model_deck = model_deck
+    return run
+
+
+def account(run):
+    """The energy account of a KernelRun's records."""
+    return energy_account(Result(run.model_deck, run.histories(run.model.time.n_steps), 9.80665,
+                                 run.model.time.output_every), run.model)
+
+
+def test_friction_on_a_heavily_loaded_contact_stays_stable_at_1_ms():
+    """The circle pressed on the floor with about 50 kN (40 g of vehicle acceleration, four times
+    Example 1's heel) while 2 g pulls it along: at 1 ms the card's ramp (10 in/s, a damper of
+    mu N / V on an effective mass of 9.9 kg: rate times step 16, past RK4's limit of 2.8)."""
+    fine = kernel_run(on_a_pad(0.05, vertical=-40.0, horizontal=2.0, mu=0.8))
+    bounded = kernel_run(on_a_pad(1.0, vertical=-40.0, horizontal=2.0, mu=0.8))
+    unbounded = kernel_run(on_a_pad(1.0, vertical=-40.0, horizontal=2.0, mu=0.8), bounded=False)
+    friction = {name: run.rec_y[-1, 2 * L.NQ + L.N_ENERGY + L.EC_FRICTION]
+                for name, run in (("fine", fine), ("bounded", bounded), ("unbounded", unbounded))}
+    # measured: fine 1165 J, bounded 1256 J (+8 %), unbounded 2633 J (+126 %)
+    assert friction["bounded"] == pytest.approx(friction["fine"], rel=0.15)
+    assert friction["unbounded"] > 2 * friction["fine"]
+    tangential = bounded.rec_contact[:, 0, L.CO_TANGENTIAL]
+    normal = bounded.rec_contact[:, 0, L.CO_NORMAL]
+    s = np.sign(tangential)
+    flips = (s[1:-1] * s[:-2] < 0) & (s[2:] * s[1:-1] < 0) & (np.abs(tangential[1:-1]) > 0.1 * 0.8 * normal[1:-1])
+    assert not flips.any()
+    # and the unbounded ramp makes energy that no element supplied (measured: 0.06 % bounded,
+    # 0.00 % at 0.05 ms, 17 % unbounded)
+    assert account(bounded).worst()[0] < RESIDUAL_LIMIT
+    assert account(unbounded).worst()[0] > 5 * RESIDUAL_LIMIT
+    # the unbounded ramp holds the force at full mu N where the contact sticks (fine: a third of it)
+    saturated = {name: np.mean(np.abs(run.rec_contact[:, 0, L.CO_TANGENTIAL]) > 0.99 * 0.8 * run.rec_contact[:, 0, L.CO_NORMAL])
+                 for name, run in (("fine", fine), ("bounded", bounded), ("unbounded", unbounded))}
+    assert saturated["unbounded"] > 2 * saturated["fine"] + 0.2
+    assert saturated["bounded"] <= saturated["fine"] + 0.05
+
+
+@pytest.mark.parametrize("name", ["tutorial_example_1.dat", "tutorial_example_2.dat"])
+@pytest.mark.parametrize("step", [1.0, 0.25])
+def test_tutorial_examples_account_for_their_energy_within_one_percent(name, step):
+    """The issue's criterion: at every output time (once 1 % of the run's energy is in).
+    Measured: 0.26 % at 1 ms (0.3 J at 15 ms of 3798 J), below 0.001 % at 0.25 ms."""
+    deck = mvma2d.load_deck(DECKS / name)
+    deck.controls.integration_step = step
+    a = energy_account(quiet(deck))
+    assert a.put_in[-1] > 3000.0   # J: the 30 mph crash's relative kinetic energy and the intrusion
+    assert a.worst()[0] < RESIDUAL_LIMIT
+    assert np.all(np.diff(a.put_in) >= 0)
+    absorbed = [a.absorbed[k] for k in a.absorbed]
+    assert all(np.all(np.diff(x) >= -1e-9) for x in absorbed)   # absorbed energy never comes back
+
+
+@pytest.fixture(scope="module")
+def example_1():
+    return quiet(mvma2d.load_deck(DECKS / "tutorial_example_1.dat"))
+
+
+def test_energy_table_balances_in_every_unit(example_1):
+    english = example_1.energy()
+    si = example_1.energy(units="si")
+    assert list(english.columns[:4]) == ["time [ms]", "relative kinetic energy [in-lb]", "kinetic energy [in-lb]",
+                                         "gravitational potential [in-lb]"]
+    assert english["residual [in-lb]"].to_numpy() * IN_LB == pytest.approx(si["residual [J]"].to_numpy(), abs=1e-9)
+    works = [c for c in si.columns if c.endswith(" work [J]")]
+    taken = [c for c in si.columns if c.endswith(" energy [J]") and "kinetic" not in c]
+    assert works == ["vehicle work [J]", "gravity work [J]", "head force work [J]", "regions work [J]"]
+    assert "HEEL on FLOOR friction energy [J]" in taken and "hip joint absorbed [J]" in si.columns
+    balance = (si["relative kinetic energy [J]"] - si["relative kinetic energy [J]"].iloc[0] - si[works].sum(axis=1)
+               + si[taken].sum(axis=1))
+    assert balance.to_numpy() == pytest.approx(si["residual [J]"].to_numpy(), abs=1e-9)
+    # the inertial kinetic energy starts at the 30 mph of the occupant, the relative one at rest
+    mass = 0.4235 * 4.4482216152605 / IN   # kg: the nine masses of card 203
+    assert si["kinetic energy [J]"].iloc[0] == pytest.approx(0.5 * mass * (30 * 0.44704) ** 2, rel=1e-3)
+    assert si["relative kinetic energy [J]"].iloc[0] == pytest.approx(0.0, abs=1e-9)
+
+
+def test_a_step_too_large_for_its_deck_is_told(recwarn):
+    """A stiff pad (500,000 lb/in) at 1 ms misses by 3.3 % (measured); Example 1 is not warned about."""
+    deck = on_a_pad(1.0, drop=6.0, end=300.0)
+    deck.curves["PAD LOAD"].polynomial = [500000.0]
+    with pytest.warns(mvma2d.DeckWarning, match=r"the energy account misses by .* in-lb at \d+ ms, .* % of the "
+                      r"energy put in .* the 1 ms integration step \(card 101 field 7\) does not resolve this run"):
+        mvma2d.simulate(deck)
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always", mvma2d.DeckWarning)
+        mvma2d.simulate(mvma2d.load_deck(DECKS / "tutorial_example_1.dat"))
+    assert not [w for w in caught if "energy account" in str(w.message)]
+
+
+def test_the_run_summary_prints_the_residual(example_1):
+    from mvma2d.cli import summary
+
+    line = next(x for x in summary(example_1, "example_1.dat").splitlines() if x.startswith("energy residual"))
+    assert "% of the energy put in" in line and "in-lb" in line
