@@ -86,50 +86,71 @@ def drop_model(r_ratio):
             np.zeros((5, 10, 3)), materials, curves, points, controls)
 
 
-def drop(r_ratio):
-    """Integrate the falling circle (x, z, th of the upper torso, M = diag(m, m, I)) with RK4."""
-    model = drop_model(r_ratio)
-    ellipses, segments, motion, start, pairs, body_pairs, friction, materials, curves, points, controls = model
-    placed = np.zeros((segments.shape[0], 8))
-    contact_state = np.zeros((1, L.N_CONTACT_STATE))
-    contact_state[:, L.CS_SPLIT] = -1.0
-    material_state = np.zeros((2, cm.N_MATERIAL_STATE))
-    vehicle = np.zeros((1, N_COLUMNS))
-    out = np.zeros((1, L.N_CONTACT_OUT))
-    pos = np.zeros((cl.NP, 2))
-    jac = np.zeros((cl.NP, 2, L.NQ))
-    jac[L.UPPER_TORSO, 0, L.X2] = jac[L.UPPER_TORSO, 1, L.Z2] = 1.0
+class CircleOnFloor:
+    """The circle of :func:`drop_model` as a point mass (x, z; rotation locked) in the contact kernel,
+    with ``vehicle`` (one row) placing the floor; the state is x, z, vx, vz and the three energies
+    of the interaction (``EC_*``), integrated with the motion."""
 
-    def accel(t, y):
+    def __init__(self, model, vehicle):
+        self.model = model
+        self.vehicle = vehicle
+        self.placed = np.zeros((model[1].shape[0], 8))
+        self.contact_state = np.zeros((1, L.N_CONTACT_STATE))
+        self.contact_state[:, L.CS_SPLIT] = -1.0
+        self.material_state = np.zeros((2, cm.N_MATERIAL_STATE))
+        self.out = np.zeros((1, L.N_CONTACT_OUT))
+        self.power = np.zeros(L.N_CONTACT_ENERGY)
+        self.pos = np.zeros((cl.NP, 2))
+        self.jac = np.zeros((cl.NP, 2, L.NQ))
+        self.jac[L.UPPER_TORSO, 0, L.X2] = self.jac[L.UPPER_TORSO, 1, L.Z2] = 1.0
+
+    def _coordinates(self, y):
         q = np.zeros(L.NQ)
         qd = np.zeros(L.NQ)
         q[[L.X2, L.Z2]] = y[0:2]
         qd[[L.X2, L.Z2]] = y[2:4]
-        pos[L.UPPER_TORSO] = y[0:2]
-        Q = np.zeros(L.NQ)
-        ia.add_contact_forces(t, 0, vehicle, q, qd, pos, jac, ellipses, segments, motion, start, pairs,
-                              body_pairs, friction, materials, curves, points, controls, placed, contact_state,
-                              material_state, Q, out, True, np.zeros(L.N_CONTACT_ENERGY))
-        return np.array([y[2], y[3], Q[L.X2] / MASS, Q[L.Z2] / MASS + GRAVITY]), out[0].copy()
+        self.pos[L.UPPER_TORSO] = y[0:2]
+        return q, qd
 
-    y = np.array([0.0, FLOOR - RADIUS - DROP, 0.0, 0.0])
+    def rates(self, t, y):
+        ellipses, segments, motion, start, pairs, body_pairs, friction, materials, curves, points, controls = \
+            self.model
+        q, qd = self._coordinates(y)
+        Q = np.zeros(L.NQ)
+        ia.add_contact_forces(t, 0, self.vehicle, q, qd, self.pos, self.jac, ellipses, segments, motion, start,
+                              pairs, body_pairs, friction, materials, curves, points, controls, self.placed,
+                              self.contact_state, self.material_state, Q, self.out, True, self.power)
+        return np.array([y[2], y[3], Q[L.X2] / MASS, Q[L.Z2] / MASS + GRAVITY, *self.power])
+
+    def step(self, t, y):
+        """One RK4 step from (t, y); the contact histories updated from its end. Returns (y, outputs at t)."""
+        k1 = self.rates(t, y)
+        recorded = self.out[0].copy()
+        k2 = self.rates(t + DT / 2, y + DT / 2 * k1)
+        k3 = self.rates(t + DT / 2, y + DT / 2 * k2)
+        k4 = self.rates(t + DT, y + DT * k3)
+        y = y + DT / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+        ellipses, segments, motion, start, pairs, body_pairs, friction, materials, curves, points, controls = \
+            self.model
+        q, _ = self._coordinates(y)
+        ia.update_contacts(t + DT, 0, self.vehicle, q, np.zeros(L.NQ), self.pos, self.jac, ellipses, segments,
+                           motion, start, pairs, body_pairs, materials, curves, points, controls, self.placed,
+                           self.contact_state, self.material_state)
+        return y, recorded
+
+
+def drop(r_ratio):
+    """Integrate the falling circle with RK4; (t, x, z, vx, vz, deflection) per step, and the material state."""
+    circle = CircleOnFloor(drop_model(r_ratio), np.zeros((1, N_COLUMNS)))
+    y = np.array([0.0, FLOOR - RADIUS - DROP, 0.0, 0.0, 0.0, 0.0, 0.0])
     history = []
     t = 0.0
     for _ in range(int(0.7 / DT)):
-        k1, rec = accel(t, y)
-        k2, _ = accel(t + DT / 2, y + DT / 2 * k1)
-        k3, _ = accel(t + DT / 2, y + DT / 2 * k2)
-        k4, _ = accel(t + DT, y + DT * k3)
-        history.append((t, *y, rec[L.CO_DEFLECTION]))
-        y = y + DT / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+        y_next, rec = circle.step(t, y)
+        history.append((t, *y[:4], rec[L.CO_DEFLECTION]))
+        y = y_next
         t += DT
-        q = np.zeros(L.NQ)
-        q[[L.X2, L.Z2]] = y[0:2]
-        pos[L.UPPER_TORSO] = y[0:2]
-        ia.update_contacts(t, 0, vehicle, q, np.zeros(L.NQ), pos, jac, ellipses, segments, motion, start,
-                           pairs, body_pairs, materials, curves, points, controls, placed, contact_state,
-                           material_state)
-    return np.array(history), material_state
+    return np.array(history), circle.material_state
 
 
 def test_elastic_circle_rebounds_to_its_drop_height():
@@ -176,46 +197,21 @@ def test_a_block_sliding_to_rest_on_a_moving_floor_dissipates_its_relative_kinet
     from mvma2d.core.vehicle import FRAME_VEHICLE, VX
 
     speed, mu = 2.0, 0.5   # m/s
-    model = list(drop_model(1.0))
+    model = drop_model(1.0)
     ellipses, segments, motion, start, pairs, body_pairs, friction, materials, curves, points, controls = model
     segments[0, L.SG_FRAME] = FRAME_VEHICLE
     friction[0, 0, 0] = mu
     controls[L.CC_FRICTION_SPEED] = 0.01     # m/s
     controls[L.CC_STEP] = DT
     ellipses[0, L.CE_TANGENT_MASS] = MASS    # the bound mu N dt / (0.5 m) = 1e-3 m/s leaves the ramp as given
-    placed = np.zeros((1, 8))
-    contact_state = np.zeros((1, L.N_CONTACT_STATE))
-    contact_state[:, L.CS_SPLIT] = -1.0
-    material_state = np.zeros((2, cm.N_MATERIAL_STATE))
     vehicle = np.zeros((1, N_COLUMNS))
     vehicle[0, VX] = speed   # the floor translates along itself: its line stays where it is
-    out = np.zeros((1, L.N_CONTACT_OUT))
-    pos = np.zeros((cl.NP, 2))
-    jac = np.zeros((cl.NP, 2, L.NQ))
-    jac[L.UPPER_TORSO, 0, L.X2] = jac[L.UPPER_TORSO, 1, L.Z2] = 1.0
-    power = np.zeros(L.N_CONTACT_ENERGY)
-
-    def rates(y):   # x, z, vx, vz, then the three contact energies
-        q = np.zeros(L.NQ)
-        qd = np.zeros(L.NQ)
-        q[[L.X2, L.Z2]] = y[0:2]
-        qd[[L.X2, L.Z2]] = y[2:4]
-        pos[L.UPPER_TORSO] = y[0:2]
-        Q = np.zeros(L.NQ)
-        ia.add_contact_forces(0.0, 0, vehicle, q, qd, pos, jac, ellipses, segments, motion, start, pairs,
-                              body_pairs, friction, materials, curves, points, controls, placed, contact_state,
-                              material_state, Q, out, True, power)
-        return np.array([y[2], y[3], Q[L.X2] / MASS, Q[L.Z2] / MASS + GRAVITY, *power])
-
+    circle = CircleOnFloor(model, vehicle)
+    circle.contact_state[0, L.CS_PENETRATION] = cc.PS_REAL
     settle = MASS * GRAVITY / STIFFNESS
     y = np.array([0.0, FLOOR - RADIUS + settle, 0.0, 0.0, 0.0, 0.0, 0.0])
-    contact_state[0, L.CS_PENETRATION] = cc.PS_REAL
-    for _ in range(int(0.6 / DT)):   # mu g = 4.9 m/s^2: matched after 0.41 s
-        k1 = rates(y)
-        k2 = rates(y + DT / 2 * k1)
-        k3 = rates(y + DT / 2 * k2)
-        k4 = rates(y + DT * k3)
-        y = y + DT / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+    for k in range(int(0.6 / DT)):   # mu g = 4.9 m/s^2: matched after 0.41 s
+        y, _ = circle.step(k * DT, y)
     assert y[2] == pytest.approx(speed, abs=1e-6)           # moving with the floor
     # the ramp's last creep leaves (0.01 m/s * exp(-mu g t / 0.01))^2: nothing; RK4 at 0.1 ms: ~1e-12
     assert y[4 + L.EC_FRICTION] == pytest.approx(0.5 * MASS * speed ** 2, rel=1e-9)
