@@ -80,8 +80,8 @@ def cmd_run(args) -> int:
 
 
 #: files every run writes besides the category tables and figures
-FIXED_NAMES = ("energy_account.csv", "stick_figures.png", "45_printer_plots.txt", "printout.txt", "summary.txt",
-               "result.npz")
+FIXED_NAMES = ("energy_account.csv", "energy_account.png", "stick_figures.png", "45_printer_plots.txt",
+               "printout.txt", "summary.txt", "result.npz")
 
 
 def output_names(result, gif: bool) -> list[str]:
@@ -135,6 +135,9 @@ def _write_files(result, folder: Path, source, gif: bool) -> None:
 
     times = result.time[np.linspace(0, len(result.time) - 1, 5).round().astype(int)] * 1e3
     frame_sequence(result, list(times)).savefig(folder / "stick_figures.png", dpi=100)
+    from mvma2d.plot.energy import plot_energy
+
+    plot_energy(result).savefig(folder / "energy_account.png", dpi=100)
     if gif:
         from mvma2d.plot.stick import save_gif
 

@@ -219,3 +219,26 @@ def test_the_run_summary_prints_the_residual(example_1):
 
     line = next(x for x in summary(example_1, "example_1.dat").splitlines() if x.startswith("energy residual"))
     assert "% of the energy put in" in line and "in-lb" in line
+
+
+def test_the_energy_figure_draws_the_account(example_1):
+    import matplotlib
+
+    matplotlib.use("Agg")
+    from mvma2d.plot.energy import plot_energy
+
+    fig = plot_energy(example_1, units="si")
+    top, bottom = fig.axes
+    lines = {line.get_label(): line.get_ydata() for line in top.get_lines()}
+    net = lines.pop("net work of the sources (the lines below add up to it)")
+    lines.pop("energy put in")
+    a = energy_account(example_1)
+    # the five lines add up to the sources' net work, but for the residual
+    np.testing.assert_allclose(sum(lines.values()) - a.residual, net, atol=1e-9)
+    residual = bottom.get_lines()[0].get_ydata()
+    shown = np.isfinite(residual)
+    np.testing.assert_allclose(residual[shown], 100 * a.residual[shown] / a.put_in[shown])
+    assert shown[-1] and not shown[0]
+    import matplotlib.pyplot as plt
+
+    plt.close(fig)
