@@ -41,7 +41,9 @@ from mvma2d.core import layout as L
 from mvma2d.deck.validate import validate
 from mvma2d.io.cards import echo
 from mvma2d.plot import stick
+from mvma2d.plot.energy import plot_energy
 from mvma2d.plot.printer_plot import printer_plot
+from mvma2d.results.energy import energy_account
 from mvma2d.results.tables import crash_pulse
 
 ROOT = next(p for p in [Path.cwd(), *Path.cwd().parents] if (p / "decks").is_dir())
@@ -185,6 +187,33 @@ assert forward["rms difference 35-70 ms [lb]"] < given["rms difference 35-70 ms 
 # follows the printed rise to the printed peak of 1415 lb at 55 ms; but it then unloads about 5 ms
 # later than printed, so the difference from 75 to 90 ms grows. The dash, the toe pan and the floor
 # under the heels are guesses too, so this alone does not locate the original knee bar.
+#
+# ## Is the 1 ms step small enough?
+#
+# The tutorial runs both examples at 1 ms. Two checks say whether that resolves the crash. The
+# energy account (README, "Energy, friction and the integration step") balances the relative
+# kinetic energy against the work of the vehicle's inertial load, gravity and the intruding
+# regions and the energy each joint and contact took; what is left over is the step's own
+# error. The step check runs the deck again at half the step and compares each contact.
+
+# %%
+account = energy_account(result)
+print(account.describe("J", 1.0))
+plot_energy(result)
+plt.show()
+worst, _, _ = account.worst()
+assert worst < 0.01
+
+# %%
+found = mvma2d.check_step(result.deck)
+print(found.report())
+
+# %% [markdown]
+# The account closes to a quarter of a percent, but the contacts do not all converge: the toe on
+# the intruding dash peaks at 2931 lb at 1 ms and 4784 lb at 0.25 ms, and settles near 3720 lb
+# at 0.03 ms. Module 5's default penetration limit, max(delta0, v dt), is part of the cause:
+# it shrinks with the step, so which deflections count as real changes too. Quantities read from
+# one contact of Example 1 at 1 ms carry that uncertainty.
 #
 # ## Example 2
 #
