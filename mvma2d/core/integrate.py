@@ -240,6 +240,8 @@ def derivatives(t, y, dy, lp, jrows, neck, shoulder, muscles, m_time, m_value, m
     tl = 0.0
     pe = 0.0
     pl = 0.0
+    we = 0.0   # the two muscles' work on the occupant
+    wl = 0.0
     if r > _TINY:
         act = _table(m_time, m_value, m_start[MS_SHOULDER_EXCURSION], m_start[MS_SHOULDER_EXCURSION + 1], t)
         ye = r - reference[MS_SHOULDER_EXCURSION]
@@ -259,13 +261,10 @@ def derivatives(t, y, dy, lp, jrows, neck, shoulder, muscles, m_time, m_value, m
         pl *= fade
         Q[XS] += -tl * zs / (r * r)
         Q[ZS] += tl * xs / (r * r)
-    dy[ne + E_MUSCLE + MS_SHOULDER_EXCURSION] = pe
-    dy[ne + E_MUSCLE + MS_SHOULDER_LINK] = pl
-    we = 0.0
-    wl = 0.0
-    if r > _TINY:
         we = te * (xs * qd[XS] + zs * qd[ZS]) / r
         wl = tl * (xs * qd[ZS] - zs * qd[XS]) / (r * r)
+    dy[ne + E_MUSCLE + MS_SHOULDER_EXCURSION] = pe
+    dy[ne + E_MUSCLE + MS_SHOULDER_LINK] = pl
     dy[ne + E_MUSCLE_WORK + MS_SHOULDER_EXCURSION] = we
     dy[ne + E_MUSCLE_WORK + MS_SHOULDER_LINK] = wl
     dy[ne + E_HEAD_FORCE_WORK] = 0.0

@@ -262,8 +262,9 @@ def add_contact_forces(t, vrow, vehicle, q, qd, pos, jac, ellipses, segments, mo
         the sliding speed (absorbed) and the force times the velocity of the region's material
         point less the vehicle's point at the contact point (a moving or inertial region's work
         on the occupant; in a pitching vehicle also friction times pitch rate times deflection,
-        the frame turning across the deflected depth, which is small). For a segment ``F = -N n + T t`` and ``v_p - v_s = rate n + slide t``, so
-        their sum is exactly the contact force's power on the occupant relative to the vehicle,
+        the frame turning across the deflected depth, which is small). For a segment
+        ``F = -N n + T t`` and ``v_p - v_s = rate n + slide t``, so their sum is exactly the
+        contact force's power on the occupant relative to the vehicle,
         ``F . (v_p - v_vehicle(p)) = -N rate + T slide + F . (v_s - v_vehicle(p))``.
     """
     supplied = 0.0
