@@ -198,7 +198,7 @@ assert forward["rms difference 35-70 ms [lb]"] < given["rms difference 35-70 ms 
 
 # %%
 account = energy_account(result)
-print(account.describe("J", 1.0))
+print(account.describe("in-lb", 0.1129848290276167))   # J per in-lb: the deck's units, as the figure
 plot_energy(result)
 plt.show()
 worst, _, _ = account.worst()
