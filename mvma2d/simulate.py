@@ -11,10 +11,10 @@ from collections.abc import Callable
 import numpy as np
 
 from mvma2d.contact_pack import start_penetrations
+from mvma2d.core import contact as cc
 from mvma2d.core import integrate as ci
 from mvma2d.core import layout as L
 from mvma2d.core import materials as cmat
-from mvma2d.core.contact import FRICTION_RAMP_LIMIT
 from mvma2d.deck import units
 from mvma2d.deck.model import JOINT_NAMES, Deck
 from mvma2d.deck.validate import validate
@@ -109,15 +109,16 @@ def _warn_widened_contact_friction(deck: Deck, model: Model, contacts: np.ndarra
     n = c.pairs.shape[0]
     if n == 0 or contacts.shape[0] == 0:
         return
-    record = contacts[:, :n]
-    e, g = c.pairs[:, 0], c.pairs[:, 1]
-    f = c.friction[c.ellipses[e, L.CE_CLASS].astype(int), c.segments[g, L.SG_CLASS].astype(int)]
-    d = np.nan_to_num(record[:, :, L.CO_DEFLECTION])
-    mu = f[:, 0] + f[:, 1] * d + f[:, 2] * d * d
-    normal = np.nan_to_num(record[:, :, L.CO_NORMAL])
-    ramp = np.maximum(mu * normal, 0.0) * model.time.step / (FRICTION_RAMP_LIMIT * c.ellipses[e, L.CE_TANGENT_MASS])
-    widest = ramp.max(axis=0)
     card = c.controls[L.CC_FRICTION_SPEED]
+    d = np.nan_to_num(contacts[:, :n, L.CO_DEFLECTION])
+    normal = np.nan_to_num(contacts[:, :n, L.CO_NORMAL])
+    widest = np.full(n, card)
+    for k, (e, g) in enumerate(c.pairs):   # the kernel's own law, at each recorded normal force
+        f = c.friction[int(c.ellipses[e, L.CE_CLASS]), int(c.segments[g, L.SG_CLASS])]
+        for row in range(len(d)):
+            mu = cc.friction_coefficient(f[0], f[1], f[2], d[row, k])
+            widest[k] = max(widest[k], cc.stable_friction_speed(card, mu * normal[row, k], c.controls[L.CC_STEP],
+                                                                c.ellipses[e, L.CE_TANGENT_MASS]))
     system = deck.controls.units
     to_deck = 1.0 / units.to_si("velocity", system)
     label = units.label("velocity", system)

@@ -18,6 +18,7 @@ from pathlib import Path
 import numpy as np
 
 import mvma2d
+from mvma2d.core import contact as cc
 from mvma2d.core import layout as L
 from mvma2d.core.contact import FRICTION_RAMP_LIMIT
 from mvma2d.pack import pack
@@ -77,7 +78,7 @@ def main() -> None:
         mass = c.ellipses[e, L.CE_TANGENT_MASS]
         mu_n = f[0] * normal
         rate = mu_n * model.time.step / (c.controls[L.CC_FRICTION_SPEED] * mass)
-        widened = max(c.controls[L.CC_FRICTION_SPEED], mu_n * model.time.step / (FRICTION_RAMP_LIMIT * mass))
+        widened = cc.stable_friction_speed(c.controls[L.CC_FRICTION_SPEED], mu_n, model.time.step, mass)
         if rate > FRICTION_RAMP_LIMIT:
             print(f"{ellipse + ' on ' + against:28s} {mass:7.2f} {normal:10.0f} {rate:13.1f} {widened / 0.0254:16.1f}")
     print(f"(RK4 is stable for a damper up to rate times step 2.79; the bound holds it to {FRICTION_RAMP_LIMIT})")
