@@ -1,0 +1,44 @@
+"""Key histories of the tutorial examples against a stored copy: the safety net of a redesign that must
+leave the results unchanged (issue 14).
+
+``tests/data/key_histories.npz`` holds, for Examples 1 and 2 at their own step, the coordinates,
+rates and accelerations at the output times, the energy states, every contact's outputs and the
+per-step MU record, as this machine computed them at commit c2911ab. Regenerate it only when a
+change of results is intended and explained: ``python -m tests.test_key_histories``. The tolerance (1e-10 relative to each array's largest value) lets
+another CPU's rounding through; on this machine the arrays are identical.
+"""
+
+import warnings
+
+import numpy as np
+import pytest
+
+import mvma2d
+from tests.conftest import DECKS, ROOT
+
+STORED = ROOT / "tests" / "data" / "key_histories.npz"
+KEYS = ("q", "qd", "qdd", "energy", "contact_energy", "contacts", "mu", "elements")
+DECK_NAMES = ("tutorial_example_1.dat", "tutorial_example_2.dat")
+
+
+def histories(name):
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", mvma2d.DeckWarning)
+        result = mvma2d.simulate(mvma2d.load_deck(DECKS / name))
+    return {key: np.nan_to_num(result.histories[key]) for key in KEYS}
+
+
+@pytest.mark.parametrize("name", DECK_NAMES)
+def test_key_histories_are_unchanged(name):
+    with np.load(STORED) as stored:
+        for key, value in histories(name).items():
+            expected = stored[f"{name}:{key}"]
+            assert value.shape == expected.shape, key
+            scale = np.abs(expected).max(initial=0.0)
+            np.testing.assert_allclose(value, expected, rtol=0, atol=1e-10 * scale, err_msg=key)
+
+
+if __name__ == "__main__":
+    np.savez_compressed(STORED, **{f"{name}:{key}": value for name in DECK_NAMES
+                                   for key, value in histories(name).items()})
+    print(f"wrote {STORED}")
