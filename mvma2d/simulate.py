@@ -297,8 +297,9 @@ def simulate(deck: Deck, *, progress: Callable[[float], None] | None = None) -> 
     _warn_widened_contact_friction(deck, model, histories["contacts"])
     result = Result(deck, histories, model.gravity, tc.output_every, wall_time=wall,
                     meta={"compile_time": compile_time})
+    result.keep_model(model)
     if len(histories["q"]):
-        _warn_energy_residual(deck, energy_account(result, model))
+        _warn_energy_residual(deck, energy_account(result))
     if failed:
         t_ms = times[at] * 1e3
         if interrupted:

@@ -130,8 +130,9 @@ def kernel_run(deck, bounded=True):
 
 def account(run):
     """The energy account of a KernelRun's records."""
-    return energy_account(Result(run.model_deck, run.histories(run.model.time.n_steps), 9.80665,
-                                 run.model.time.output_every), run.model)
+    result = Result(run.model_deck, run.histories(run.model.time.n_steps), 9.80665, run.model.time.output_every)
+    result.keep_model(run.model)
+    return energy_account(result)
 
 
 def test_friction_on_a_heavily_loaded_contact_stays_stable_at_1_ms():

@@ -43,6 +43,7 @@ def run(deck, bounded=True):
     kernel.advance(0, tc.n_steps + 1)
     wall = time.perf_counter() - start
     result = Result(deck, kernel.histories(int(kernel.status[1])), model.gravity, tc.output_every)
+    result.keep_model(model)
     return result, model, wall
 
 
@@ -58,7 +59,7 @@ def main() -> None:
                 d = copy.deepcopy(deck)
                 d.controls.integration_step = step
                 result, model, wall = run(d, bounded)
-                a = energy_account(result, model)
+                a = energy_account(result)
                 fraction, _, t = a.worst()
                 print(f"{name:24s} {step:6g} {'on' if bounded else 'off':>5s} {a.put_in[-1]:10.1f} "
                       f"{100 * fraction:8.3f}% {t * 1e3:7.0f} {a.residual[-1]:9.3f} {wall * 1e3:6.1f} ms")

@@ -102,11 +102,9 @@ def kinetic_energies(linkage: np.ndarray, q: np.ndarray, qd: np.ndarray, vehicle
     return rel, total, potential - potential[0]
 
 
-def energy_account(result, model=None) -> EnergyAccount:
-    """The energy account of a run (SI); ``model`` is its packed deck, packed again if not given."""
+def energy_account(result) -> EnergyAccount:
+    """The energy account of a run (SI)."""
     run = _Run(result, 0, False)
-    if model is not None:
-        run.model = model
     n = run.n
     e = result.histories["energy"][:n]
     c = result.histories["contact_energy"][:n]
@@ -140,7 +138,7 @@ def energy_account(result, model=None) -> EnergyAccount:
     return EnergyAccount(result.time[:n], rel, kinetic, potential, sources, elements, absorbed, put_in, residual)
 
 
-def energy_table(result, system: str, model=None) -> pd.DataFrame:
+def energy_table(result, system: str) -> pd.DataFrame:
     """The energy account as a table [energy], time first.
 
     Columns: ``relative kinetic energy``, ``kinetic energy`` (inertial),
@@ -151,7 +149,7 @@ def energy_table(result, system: str, model=None) -> pd.DataFrame:
     absorbed``, then ``energy put in``, ``residual`` and ``residual
     fraction`` (of the energy put in).
     """
-    a = energy_account(result, model)
+    a = energy_account(result)
     run = _Run(result, 0, False)
     run.n = len(a.time)
     columns = [("relative kinetic energy", "energy", a.relative_kinetic), ("kinetic energy", "energy", a.kinetic),

@@ -38,7 +38,6 @@ from mvma2d.core import linkage as cl
 from mvma2d.core import vehicle as cv
 from mvma2d.deck import units
 from mvma2d.deck.model import MUSCLE_SITES
-from mvma2d.pack import pack
 from mvma2d.results import frames, tables
 
 #: the eight bodies in the tutorial's order (body b's angle is coordinate TH1 + b)
@@ -90,9 +89,9 @@ class _Run:
         self.n = len(self.q)
         self.vehicle = result.vehicle[:self.n]
 
-    @cached_property
+    @property
     def model(self):
-        return pack(self.result.deck)
+        return self.result.model
 
     @property
     def linkage(self) -> np.ndarray:

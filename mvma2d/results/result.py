@@ -16,6 +16,7 @@ from mvma2d.core import vehicle as cv
 from mvma2d.deck.model import Deck
 from mvma2d.errors import DeckError, ResultFileError
 from mvma2d.io.text import read_toml, write_toml
+from mvma2d.pack import pack
 from mvma2d.results import categories
 from mvma2d.results.tables import BUILDERS, display_system
 
@@ -54,6 +55,19 @@ class Result:
     message: str = ""
     wall_time: float = 0.0
     meta: dict = field(default_factory=dict)
+
+    @property
+    def model(self):
+        """The deck packed into SI arrays (``mvma2d.pack.pack``): once per deck, shared by every table."""
+        cached = self.__dict__.get("_packed")
+        if cached is None or cached[0] is not self.deck:
+            cached = (self.deck, pack(self.deck))
+            self.__dict__["_packed"] = cached
+        return cached[1]
+
+    def keep_model(self, model) -> None:
+        """Use ``model``, the packed form of this result's deck, instead of packing it again."""
+        self.__dict__["_packed"] = (self.deck, model)
 
     @property
     def step_time(self) -> np.ndarray:
