@@ -215,8 +215,7 @@ def summary(result, deck_path) -> str:
     lines.append("status: " + ("completed" if result.completed else f"stopped: {result.message}"))
     if len(result.time):
         from mvma2d.results.energy import energy_account
-        from mvma2d.results.occupant import unit
-        from mvma2d.results.tables import display_system
+        from mvma2d.results.format import display_system, unit
 
         lines.append(energy_account(result).describe(*reversed(unit(
             "energy", display_system(result.deck, None), result.gravity))))
@@ -249,7 +248,7 @@ def summary(result, deck_path) -> str:
         lines.append(f"femur load (category 40, both legs, at the card 1003 sensor): peak axial compression "
                      f"{t[load].iloc[k]:.0f} {load.split('[')[1].rstrip(']')} at {t['time [ms]'].iloc[k]:g} ms")
     if 1 in result.categories:
-        from mvma2d.results.tables import crash_pulse
+        from mvma2d.results.vehicle import crash_pulse
 
         p = crash_pulse(result)
         lines.append(f"crash pulse (slide 13-6 terms): impact velocity {p['impact velocity']:.1f}, "

@@ -41,7 +41,7 @@ from IPython.display import display
 
 import mvma2d
 from mvma2d.plot.histories import plot_category
-from mvma2d.results.tables import crash_pulse
+from mvma2d.results.vehicle import crash_pulse
 
 ROOT = next(p for p in [Path.cwd(), *Path.cwd().parents] if (p / "decks").is_dir())
 warnings.simplefilter("ignore", mvma2d.DeckWarning)

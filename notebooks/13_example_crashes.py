@@ -44,7 +44,7 @@ from mvma2d.plot import stick
 from mvma2d.plot.energy import plot_energy
 from mvma2d.plot.printer_plot import printer_plot
 from mvma2d.results.energy import energy_account
-from mvma2d.results.tables import crash_pulse
+from mvma2d.results.vehicle import crash_pulse
 
 ROOT = next(p for p in [Path.cwd(), *Path.cwd().parents] if (p / "decks").is_dir())
 REFERENCE = ROOT / "validation" / "reference"  # the tutorial's printed tables as CSV

@@ -49,7 +49,7 @@ from mvma2d.core import linkage as cl
 from mvma2d.core import materials as cm
 from mvma2d.materials_pack import pack_materials
 from mvma2d.plot.printer_plot import deck_geometry, printer_plot
-from mvma2d.results.tables import crash_pulse
+from mvma2d.results.vehicle import crash_pulse
 
 ROOT = next(p for p in [Path.cwd(), *Path.cwd().parents] if (p / "decks").is_dir())
 sys.path.insert(0, str(ROOT))

@@ -8,9 +8,8 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 from mvma2d.results.energy import RESIDUAL_LIMIT, energy_account
-from mvma2d.results.occupant import unit
+from mvma2d.results.format import display_system, unit
 from mvma2d.results.result import title_lines
-from mvma2d.results.tables import display_system
 
 
 def energy_groups(account) -> dict[str, np.ndarray]:

@@ -21,7 +21,7 @@ import pandas as pd
 from mvma2d.core import layout as L
 from mvma2d.post.filters import martin_graham
 from mvma2d.post.injury import covers_duration, hic, severity_index, three_ms
-from mvma2d.results.tables import edit_accelerations, time_ms
+from mvma2d.results.format import edit_accelerations, time_ms
 
 #: (name, MU column of the x acceleration, MU column of the body angle)
 SITES = (("head", 0, L.MU_ANGLES), ("chest", 2, L.MU_ANGLES + 1), ("pelvis", 4, L.MU_ANGLES + 2))

@@ -17,7 +17,7 @@ from mvma2d.results.accelerations import (
     unfiltered_severity_indices,
 )
 from mvma2d.results.legs import femur_axial_load
-from mvma2d.results.occupant import JOINTS, _Run, ellipse_sides
+from mvma2d.results.occupant import JOINTS, RunView, ellipse_sides
 
 #: Figure 12-9, the eighteen standard indicators
 INDICATORS = (
@@ -44,7 +44,7 @@ def joint_angle_tests(result, system: str, every_step: bool = False) -> pd.DataF
     above the high and below the low value as ``start-end`` in ms [angle in
     the table's unit; deg outside 'si'].
     """
-    run = _Run(result, 41, every_step)
+    run = RunView(result, 41, every_step)
     out = result.deck.output
     t = result.time[:run.n]
     psi = run.relative_angles[0]
@@ -77,7 +77,7 @@ def standard_indicator_tests(result, system: str, every_step: bool = False) -> p
     1003. Loads and deflections are never filtered; they and their test
     values are in the deck's units (lb or N, in or cm), accelerations in g.
     """
-    run = _Run(result, 42, every_step)
+    run = RunView(result, 42, every_step)
     out = result.deck.output
     measures = {}   # filtered? -> (accelerations, severity indices), each computed once
     rows = []

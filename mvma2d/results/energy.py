@@ -33,7 +33,7 @@ import pandas as pd
 from mvma2d.core import integrate as ci
 from mvma2d.core import layout as L
 from mvma2d.core import linkage as cl
-from mvma2d.results.occupant import JOINTS, _Run
+from mvma2d.results.occupant import JOINTS, RunView
 
 #: the residual fraction of the energy put in above which a run's step is called too large
 RESIDUAL_LIMIT = 0.01
@@ -104,7 +104,7 @@ def kinetic_energies(linkage: np.ndarray, q: np.ndarray, qd: np.ndarray, vehicle
 
 def energy_account(result) -> EnergyAccount:
     """The energy account of a run (SI)."""
-    run = _Run(result, 0, False)
+    run = RunView(result, 0, False)
     n = run.n
     e = result.histories["energy"][:n]
     c = result.histories["contact_energy"][:n]
@@ -150,7 +150,7 @@ def energy_table(result, system: str) -> pd.DataFrame:
     fraction`` (of the energy put in).
     """
     a = energy_account(result)
-    run = _Run(result, 0, False)
+    run = RunView(result, 0, False)
     run.n = len(a.time)
     columns = [("relative kinetic energy", "energy", a.relative_kinetic), ("kinetic energy", "energy", a.kinetic),
                ("gravitational potential", "energy", a.potential)]

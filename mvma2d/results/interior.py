@@ -11,8 +11,8 @@ from mvma2d.core import contact as cc
 from mvma2d.core import layout as L
 from mvma2d.core import vehicle as cv
 from mvma2d.results import frames
-from mvma2d.results.occupant import _Run, unit
-from mvma2d.results.tables import time_ms
+from mvma2d.results.format import time_ms, unit
+from mvma2d.results.occupant import RunView
 
 _STATES = {cc.PS_CLEAR: "clear", cc.PS_REAL: "real", cc.PS_FALSE: "false (penetration limit)"}
 
@@ -28,7 +28,7 @@ def region_parameters(result, system: str, every_step: bool = False) -> pd.DataF
     which, or that there is none (NaN limit: no initial deflection and a vehicle
     at rest, as in a drop test, where the advice would reject every contact).
     """
-    run = _Run(result, 2, every_step)
+    run = RunView(result, 2, every_step)
     c = run.model.contacts
     factor, label = unit("length", system, result.gravity)
     rows = []
@@ -62,7 +62,7 @@ def segment_movement(result, system: str, every_step: bool = False) -> pd.DataFr
     vehicle coordinates at each output time [length] (for inertial-frame
     regions too, so that every segment is seen from the compartment).
     """
-    run = _Run(result, 3, every_step)
+    run = RunView(result, 3, every_step)
     c = run.model.contacts
     t = result.time[:run.n]
     factor, label = unit("length", system, result.gravity)
@@ -99,7 +99,7 @@ def contact_interactions(result, system: str, every_step: bool = False) -> pd.Da
     factor``; ``state``: the penetration-limit state that applied.
     Interactions that never touched are left out.
     """
-    run = _Run(result, 4, every_step)
+    run = RunView(result, 4, every_step)
     c = run.model.contacts
     out = result.histories["contacts"][:run.n]
     names = c.interaction_names()

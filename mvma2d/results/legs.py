@@ -39,7 +39,7 @@ import pandas as pd
 from mvma2d.core import layout as L
 from mvma2d.core import linkage as cl
 from mvma2d.deck import units
-from mvma2d.results.occupant import _Run, ellipse_sides
+from mvma2d.results.occupant import RunView, ellipse_sides
 
 
 def _axes(tail: np.ndarray, head: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -49,7 +49,7 @@ def _axes(tail: np.ndarray, head: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return u, np.stack([-u[:, 1], u[:, 0]], axis=1)
 
 
-def _distal_contacts(run: _Run, hip: np.ndarray, u: np.ndarray, cut: float) -> tuple[np.ndarray, np.ndarray]:
+def _distal_contacts(run: RunView, hip: np.ndarray, u: np.ndarray, cut: float) -> tuple[np.ndarray, np.ndarray]:
     """Contact forces (n, 2) on the lower leg, and on the upper leg beyond ``cut`` [m] from the hip."""
     c = run.model.contacts
     out = run.result.histories["contacts"][:run.n]
@@ -66,7 +66,7 @@ def _distal_contacts(run: _Run, hip: np.ndarray, u: np.ndarray, cut: float) -> t
     return lower, femur
 
 
-def leg_loads(result, run: _Run | None = None) -> dict[str, np.ndarray]:
+def leg_loads(result, run: RunView | None = None) -> dict[str, np.ndarray]:
     """Femur and tibia section forces and the accelerations of the parts beyond the cuts, SI.
 
     Returns
@@ -78,7 +78,7 @@ def leg_loads(result, run: _Run | None = None) -> dict[str, np.ndarray]:
         lower leg's centre of mass): inertial (n, 2) [m/s^2]; at output steps. ``run``
         is the caller's view of the result, when it has one.
     """
-    run = run or _Run(result, 40, False)
+    run = run or RunView(result, 40, False)
     pos, _, acc = run.points
     hip, knee = pos[:, cl.J_HIP], pos[:, cl.J_KNEE]
     u_femur, n_femur = _axes(hip, knee)
@@ -120,7 +120,7 @@ def femur_and_tibia_loads(result, system: str, every_step: bool = False) -> pd.D
     """
     if every_step:
         raise ValueError("category 40 is tabulated at output steps only")
-    run = _Run(result, 40, False)
+    run = RunView(result, 40, False)
     loads = leg_loads(result, run)
     columns = []
     for part in ("femur", "tibia"):

@@ -2,7 +2,7 @@
 
 Categories 5, 10-17, 21-32, 37-39 and 46-50, each a builder
 ``builder(result, system, every_step) -> DataFrame`` for
-``mvma2d.results.tables.BUILDERS``. Every table starts with ``time [ms]``
+``mvma2d.results.registry.BUILDERS``. Every table starts with ``time [ms]``
 and carries its unit in brackets in every column name. Units follow
 ``system``:
 
@@ -36,9 +36,9 @@ import pandas as pd
 from mvma2d.core import layout as L
 from mvma2d.core import linkage as cl
 from mvma2d.core import vehicle as cv
-from mvma2d.deck import units
 from mvma2d.deck.model import MUSCLE_SITES
-from mvma2d.results import frames, tables
+from mvma2d.results import frames
+from mvma2d.results.format import edit_accelerations, time_ms, unit
 
 #: the eight bodies in the tutorial's order (body b's angle is coordinate TH1 + b)
 BODIES = ("head", "upper torso", "middle torso", "lower torso", "upper leg", "lower leg", "upper arm",
@@ -55,28 +55,7 @@ assert len(SITES) == len(MUSCLE_SITES) == L.N_MUSCLE_SITE
 #: quantity kind of each muscle site's tension
 SITE_KINDS = ("torque",) * (L.MS_SHOULDER_LINK + 1) + ("force", "force")
 
-_SI_LABELS = {"length": "m", "velocity": "m/s", "force": "N", "torque": "N-m", "energy": "J",
-              "angle": "rad", "angular_velocity": "rad/s"}
-
-
-def unit(kind: str, system: str, gravity: float) -> tuple[float, str]:
-    """SI value per displayed unit, and the unit's label, for a quantity kind in a table system.
-
-    ``kind`` is one of length, velocity, force, torque, energy, angle,
-    angular_velocity, angular_acceleration, acceleration; ``gravity`` [m/s^2]
-    is the deck's g, the unit of linear accelerations outside 'si'.
-    """
-    if kind == "angular_acceleration":
-        return 1.0, "rad/s^2"
-    if kind == "acceleration":
-        return (1.0, "m/s^2") if system == "si" else (gravity, "g")
-    if system == "si":
-        return 1.0, _SI_LABELS[kind]
-    number = units.ENGLISH if system == "english" else units.METRIC
-    return units.to_si(kind, number), units.label(kind, number)
-
-
-class _Run:
+class RunView:
     """One builder call's view of a Result: the histories, and what is derived from them, once."""
 
     def __init__(self, result, category: int, every_step: bool):
@@ -129,7 +108,7 @@ class _Run:
 
     def table(self, system: str, columns) -> pd.DataFrame:
         """A DataFrame from (name, kind, SI values) triples, time first."""
-        data = {"time [ms]": tables.time_ms(self.result.time[:self.n])}
+        data = {"time [ms]": time_ms(self.result.time[:self.n])}
         for name, kind, values in columns:
             factor, label = unit(kind, system, self.result.gravity)
             data[f"{name} [{label}]"] = np.asarray(values, dtype=np.float64) / factor
@@ -158,7 +137,7 @@ def body_link_angles(result, system: str, every_step: bool = False) -> pd.DataFr
     ``<link> angle``: theta - pitch for the head, upper torso, middle torso,
     lower torso, upper leg, lower leg, upper arm, lower arm and neck [angle].
     """
-    run = _Run(result, 10, every_step)
+    run = RunView(result, 10, every_step)
     return run.table(system, _each(LINKS, "angle", "angle", run.link_angles(0)))
 
 
@@ -168,7 +147,7 @@ def body_link_angular_velocities(result, system: str, every_step: bool = False) 
     ``<link> angular velocity``: theta_dot - pitch rate for the nine links of
     category 10 [angular velocity].
     """
-    run = _Run(result, 11, every_step)
+    run = RunView(result, 11, every_step)
     return run.table(system, _each(LINKS, "angular velocity", "angular_velocity", run.link_angles(1)))
 
 
@@ -178,7 +157,7 @@ def body_link_angular_accelerations(result, system: str, every_step: bool = Fals
     ``<link> angular acceleration``: theta_ddot - pitch acceleration for the
     nine links of category 10 [rad/s^2 in every system].
     """
-    run = _Run(result, 12, every_step)
+    run = RunView(result, 12, every_step)
     return run.table(system, _each(LINKS, "angular acceleration", "angular_acceleration", run.link_angles(2)))
 
 
@@ -189,7 +168,7 @@ def body_joint_coordinates(result, system: str, every_step: bool = False) -> pd.
     lower neck, upper spine, lower spine, hip, knee, shoulder and elbow
     joints [length].
     """
-    run = _Run(result, 13, every_step)
+    run = RunView(result, 13, every_step)
     pos = run.points[0][:, cl.J_UPPER_NECK:cl.J_ELBOW + 1]
     return run.table(system, _xz(JOINT_POINTS, "", "length", frames.relative_position(run.vehicle, pos)))
 
@@ -201,7 +180,7 @@ def body_joint_velocities(result, system: str, every_step: bool = False) -> pd.D
     coordinates of category 13 as the vehicle sees them
     (``frames.relative_velocity``) [velocity].
     """
-    run = _Run(result, 14, every_step)
+    run = RunView(result, 14, every_step)
     pos, vel, _ = run.points
     joints = slice(cl.J_UPPER_NECK, cl.J_ELBOW + 1)
     rel = frames.relative_velocity(run.vehicle, pos[:, joints], vel[:, joints])
@@ -215,7 +194,7 @@ def joint_relative_angles(result, system: str, every_step: bool = False) -> pd.D
     upper spine, lower spine, hip, knee, shoulder and elbow joints (Module 2,
     ``mvma2d.core.linkage.relative_angles``) [angle].
     """
-    run = _Run(result, 49, every_step)
+    run = RunView(result, 49, every_step)
     return run.table(system, _each(JOINTS, "angle", "angle", run.relative_angles[0]))
 
 
@@ -225,7 +204,7 @@ def joint_relative_angle_velocities(result, system: str, every_step: bool = Fals
     ``<joint> angular velocity``: rates of the eight relative angles of
     category 49 [angular velocity].
     """
-    run = _Run(result, 50, every_step)
+    run = RunView(result, 50, every_step)
     return run.table(system, _each(JOINTS, "angular velocity", "angular_velocity", run.relative_angles[1]))
 
 
@@ -241,12 +220,12 @@ def body_joint_torques(result, system: str, every_step: bool = False) -> pd.Data
     elastic + joint stop + friction + viscous + muscle (positive tends to
     increase the relative angle) [torque].
     """
-    run = _Run(result, 15, every_step)
+    run = RunView(result, 15, every_step)
     return run.table(system, _each(JOINTS, "torque", "torque", run.joint_torques()))
 
 
 def _torque_component(result, system, every_step, category, component, word) -> pd.DataFrame:
-    run = _Run(result, category, every_step)
+    run = RunView(result, category, every_step)
     return run.table(system, _each(JOINTS, f"{word} torque", "torque", run.joint_component(component)))
 
 
@@ -270,7 +249,7 @@ def joint_torque_viscous(result, system: str, every_step: bool = False) -> pd.Da
     return _torque_component(result, system, every_step, 26, L.JT_VISCOUS, "viscous")
 
 
-def _joint_energies(run: _Run) -> dict[str, np.ndarray]:
+def _joint_energies(run: RunView) -> dict[str, np.ndarray]:
     """Absorbed energy components (n, 8) [J] at the eight joints."""
     e = run.energy
     return {"joint-stop": run.elements[:, L.EL_STOP_ENERGY:L.EL_STOP_ENERGY + L.NJ],
@@ -286,12 +265,12 @@ def body_joint_absorbed_energies(result, system: str, every_step: bool = False) 
     stops would absorb on unloading now plus the energy absorbed by its
     friction, viscous damper and muscle damper since the start [energy].
     """
-    run = _Run(result, 16, every_step)
+    run = RunView(result, 16, every_step)
     return run.table(system, _each(JOINTS, "absorbed energy", "energy", sum(_joint_energies(run).values())))
 
 
 def _energy_component(result, system, every_step, category, word) -> pd.DataFrame:
-    run = _Run(result, category, every_step)
+    run = RunView(result, category, every_step)
     return run.table(system, _each(JOINTS, f"{word} energy", "energy", _joint_energies(run)[word]))
 
 
@@ -328,7 +307,7 @@ def body_kinetic_energies(result, system: str, every_step: bool = False) -> pd.D
     and lower neck joints; ``total kinetic energy``: their sum, the
     kinetic energy 1/2 qd^T M qd of the whole linkage [energy].
     """
-    run = _Run(result, 17, every_step)
+    run = RunView(result, 17, every_step)
     p = run.linkage
     vel = run.points[1]
     mass = p[L.P_MASS:L.P_MASS + L.NB]
@@ -344,7 +323,7 @@ def body_kinetic_energies(result, system: str, every_step: bool = False) -> pd.D
     return run.table(system, columns)
 
 
-def _cm_forces(run: _Run) -> np.ndarray:
+def _cm_forces(run: RunView) -> np.ndarray:
     """m a of each body's centre of mass along the vehicle axes (n, 8, 2) [N]."""
     acc = run.points[2][:, :L.NB]
     return run.linkage[L.P_MASS:L.P_MASS + L.NB, None] * frames.components_along_vehicle(run.vehicle, acc)
@@ -356,7 +335,7 @@ def center_of_mass_x_forces(result, system: str, every_step: bool = False) -> pd
     ``<body> x force``: the net force m a on each of the eight bodies'
     centre of mass (inertial acceleration) along the vehicle x axis [force].
     """
-    run = _Run(result, 30, every_step)
+    run = RunView(result, 30, every_step)
     return run.table(system, _each(BODIES, "x force", "force", _cm_forces(run)[..., 0]))
 
 
@@ -365,7 +344,7 @@ def center_of_mass_z_forces(result, system: str, every_step: bool = False) -> pd
 
     ``<body> z force``: as category 30, along the vehicle z axis [force].
     """
-    run = _Run(result, 31, every_step)
+    run = RunView(result, 31, every_step)
     return run.table(system, _each(BODIES, "z force", "force", _cm_forces(run)[..., 1]))
 
 
@@ -375,7 +354,7 @@ def center_of_mass_moments(result, system: str, every_step: bool = False) -> pd.
     ``<body> moment``: I theta_ddot (inertial angular acceleration) of each of
     the eight bodies about its centre of mass [torque].
     """
-    run = _Run(result, 32, every_step)
+    run = RunView(result, 32, every_step)
     moments = run.linkage[L.P_INERTIA:L.P_INERTIA + L.NB] * run.qdd[:, L.TH1:L.TH8 + 1]
     return run.table(system, _each(BODIES, "moment", "torque", moments))
 
@@ -385,7 +364,7 @@ def center_of_mass_moments(result, system: str, every_step: bool = False) -> pd.
 # ---------------------------------------------------------------------------
 
 
-def _head_applied_force(run: _Run) -> np.ndarray:
+def head_applied_force(run: RunView) -> np.ndarray:
     """The head applied force of cards 605, 606 (n, 2), inertial components [N]; zero without one.
 
     Re-evaluates the packed tables at the output times (linear, constant
@@ -423,7 +402,7 @@ def ellipse_sides(contacts):
         yield n + j, int(e2), -1.0, L.CO_SECOND
 
 
-def contact_forces_on(run: _Run, body: int) -> np.ndarray:
+def contact_forces_on(run: RunView, body: int) -> np.ndarray:
     """Sum of the contact forces on ``body`` at each output row (n, 2), inertial [N]."""
     c = run.model.contacts
     out = run.result.histories["contacts"][:run.n]
@@ -450,10 +429,10 @@ def neck_reaction_forces(result, system: str, every_step: bool = False) -> pd.Da
     i1 = -e(th1), k1 = -n(th1) [force]; ``resultant force``: |F| [force];
     ``head-neck torque``: the total torque of joint 1 (category 15) [torque].
     """
-    run = _Run(result, 5, every_step)
+    run = RunView(result, 5, every_step)
     acc = run.points[2][:, cl.CM_HEAD]
     gravity = np.array([0.0, result.gravity])
-    force = (run.linkage[L.P_MASS + L.HEAD] * (acc - gravity) - _head_applied_force(run)
+    force = (run.linkage[L.P_MASS + L.HEAD] * (acc - gravity) - head_applied_force(run)
              - contact_forces_on(run, L.HEAD))
     along = frames.components_along_vehicle(run.vehicle, force)
     cos, sin = np.cos(run.q[:, L.TH1]), np.sin(run.q[:, L.TH1])
@@ -475,7 +454,7 @@ def neck_joint_coordinates(result, system: str, every_step: bool = False) -> pd.
     ``neck angular velocity``: theta_n_dot - pitch rate [angular velocity];
     ``neck length rate``: dLn/dt [velocity].
     """
-    run = _Run(result, 21, every_step)
+    run = RunView(result, 21, every_step)
     length = run.q[:, L.LN]
     return run.table(system, [
         ("neck angle", "angle", run.link_angles(0)[:, L.THN - L.TH1]),
@@ -494,7 +473,7 @@ def shoulder_joint_coordinates(result, system: str, every_step: bool = False) ->
     r = hypot(xs, zs) [length]; ``shoulder link angle``: atan2(zs, xs)
     [angle]; ``shoulder xs rate``, ``shoulder zs rate`` [velocity].
     """
-    run = _Run(result, 22, every_step)
+    run = RunView(result, 22, every_step)
     xs, zs = run.q[:, L.XS], run.q[:, L.ZS]
     return run.table(system, [
         ("shoulder xs", "length", xs), ("shoulder zs", "length", zs),
@@ -515,7 +494,7 @@ def neck_and_shoulder_forces(result, system: str, every_step: bool = False) -> p
     torso axes, and ``shoulder resultant force``, the magnitude of spring +
     damper (the excursion muscle excluded) [force].
     """
-    run = _Run(result, 37, every_step)
+    run = RunView(result, 37, every_step)
     el = run.elements
     neck = el[:, [L.EL_NECK_SPRING, L.EL_NECK_DAMPER, L.EL_NECK_MUSCLE]]
     sh = el[:, L.EL_SHOULDER:L.EL_SHOULDER + 4]
@@ -534,7 +513,7 @@ def muscle_tension_forces(result, system: str, every_step: bool = False) -> pd.D
     ``mvma2d.deck.model.MUSCLE_SITES``: the eight joints and the shoulder
     link [torque], the shoulder excursion and the neck axial muscle [force].
     """
-    run = _Run(result, 38, every_step)
+    run = RunView(result, 38, every_step)
     tension = run.elements[:, L.EL_MUSCLE_TENSION:L.EL_MUSCLE_TENSION + L.N_MUSCLE_SITE]
     return run.table(system, [(f"{site} muscle tension", kind, tension[:, k])
                               for k, (site, kind) in enumerate(zip(SITES, SITE_KINDS))])
@@ -546,7 +525,7 @@ def muscle_energies(result, system: str, every_step: bool = False) -> pd.DataFra
     ``<site> muscle energy``: energy absorbed by the damper of each of the
     eleven muscle sites of category 38 since the start [energy].
     """
-    run = _Run(result, 39, every_step)
+    run = RunView(result, 39, every_step)
     energy = run.energy[:, L.E_MUSCLE:L.E_MUSCLE + L.N_MUSCLE_SITE]
     return run.table(system, _each(SITES, "muscle energy", "energy", energy))
 
@@ -557,15 +536,15 @@ def muscle_energies(result, system: str, every_step: bool = False) -> pd.DataFra
 
 
 def _point_motion(result, system, every_step, category, point, name) -> pd.DataFrame:
-    run = _Run(result, category, every_step)
+    run = RunView(result, category, every_step)
     pos, vel, acc = (a[:, point] for a in run.points)
     rel = frames.relative_position(run.vehicle, pos)
     rate = frames.relative_velocity(run.vehicle, pos, vel)
     along = frames.components_along_vehicle(run.vehicle, acc)
     # acceleration editing (card 101 field 4, slide 12-7), as in category 1: each printed value
     edit = result.deck.controls.acceleration_edit_minimum * result.gravity
-    resultant = tables.edit_accelerations(np.hypot(along[:, 0], along[:, 1]), edit)
-    along = tables.edit_accelerations(along, edit)
+    resultant = edit_accelerations(np.hypot(along[:, 0], along[:, 1]), edit)
+    along = edit_accelerations(along, edit)
     return run.table(system, [
         (f"{name} x", "length", rel[:, 0]), (f"{name} z", "length", rel[:, 1]),
         (f"{name} x velocity", "velocity", rate[:, 0]), (f"{name} z velocity", "velocity", rate[:, 1]),

@@ -18,7 +18,9 @@ from mvma2d.errors import DeckError, ResultFileError
 from mvma2d.io.text import read_toml, write_toml
 from mvma2d.pack import pack
 from mvma2d.results import categories
-from mvma2d.results.tables import BUILDERS, display_system
+from mvma2d.results.energy import energy_table
+from mvma2d.results.format import display_system
+from mvma2d.results.registry import BUILDERS
 
 FORMAT_VERSION = 4  # 2: contact outputs (histories["contacts"]); 3: the MU record's body angles; 4: the energy account
 
@@ -150,7 +152,6 @@ class Result:
         units : {None, 'english', 'metric', 'si'}
             None takes the deck's output unit system. Time is in ms.
         """
-        from mvma2d.results.energy import energy_table  # energy builds on the category tables
         return energy_table(self, display_system(self.deck, units))
 
     def to_csv(self, folder, *, units: str | None = None) -> list[Path]:

@@ -9,7 +9,7 @@ import mvma2d
 from mvma2d.core import layout as L
 from mvma2d.core import linkage as cl
 from mvma2d.results.legs import leg_loads
-from mvma2d.results.occupant import _head_applied_force, _Run, contact_forces_on
+from mvma2d.results.occupant import RunView, contact_forces_on, head_applied_force
 from tests.conftest import DECKS
 
 
@@ -45,7 +45,7 @@ def test_free_fall_loads_nothing():
     """Everything falls at g with no contact: every section force is zero, the parts read 1 g."""
     r = with_sensor(mvma2d.simulate(mvma2d.load_deck(DECKS / "free_fall.dat")), 11.55, 0.025)
     loads = leg_loads(r)
-    weight = r.gravity * sum(_Run(r, 40, False).linkage[L.P_MASS:L.P_MASS + L.NB])
+    weight = r.gravity * sum(RunView(r, 40, False).linkage[L.P_MASS:L.P_MASS + L.NB])
     for part in ("femur", "tibia"):
         assert np.abs(loads[f"{part} force"]).max() < 1e-9 * weight
         np.testing.assert_allclose(loads[f"{part} acceleration"], [[0.0, r.gravity]] * len(r.time), atol=1e-9)
@@ -60,7 +60,7 @@ def test_femur_sensor_carries_the_knee_bar_force(example_1):
     """
     r = with_sensor(example_1, 11.55, 0.0)
     loads = leg_loads(r)
-    c = _Run(r, 40, False).model.contacts
+    c = RunView(r, 40, False).model.contacts
     knee = list(r.deck.ellipses).index("KNEE")
     record = np.nan_to_num(r.histories["contacts"][:, :, [L.CO_FX, L.CO_FZ]])
     on_knee = sum(record[:, k] for k, (e, _) in enumerate(c.pairs) if e == knee)
@@ -79,7 +79,7 @@ def test_hip_load_balances_the_rest_of_the_body(example_1):
     on forces of thousands of newtons.
     """
     r = with_sensor(example_1, 0.0, 0.0)
-    run = _Run(r, 40, False)
+    run = RunView(r, 40, False)
     p = run.linkage
     upper_leg_mass = p[L.P_MASS + L.UPPER_LEG]
     r.deck.output.femur_sensor_mass = upper_leg_mass / mvma2d.deck.units.to_si("mass", r.deck.controls.units)
@@ -94,7 +94,7 @@ def test_hip_load_balances_the_rest_of_the_body(example_1):
             cl.CM_LOWER_ARM, cl.J_UPPER_NECK, cl.J_LOWER_NECK]
     gravity = np.array([0.0, r.gravity])
     on_rest = sum(masses[k] * (acc[:, k] - gravity) for k in rest)
-    on_rest = on_rest - _head_applied_force(run)
+    on_rest = on_rest - head_applied_force(run)
     for body in (L.HEAD, L.UPPER_TORSO, L.MIDDLE_TORSO, L.LOWER_TORSO, L.UPPER_ARM, L.LOWER_ARM):
         on_rest = on_rest - contact_forces_on(run, body)
     scale = np.abs(on_leg).max()

@@ -7,7 +7,7 @@ The narration rounds to one decimal, so each value is checked to +-0.05 of it.
 import pytest
 
 import mvma2d
-from mvma2d.results.tables import crash_pulse
+from mvma2d.results.vehicle import crash_pulse
 from tests.conftest import DECKS
 
 SLIDE_13_6 = {"impact velocity": 30.0, "delta-V": 32.8, "peak acceleration": -33.9, "crush": 21.8}
