@@ -16,7 +16,7 @@ from mvma2d.core import integrate as ci
 from mvma2d.core import layout as L
 from mvma2d.core import materials as cmat
 from mvma2d.deck import units
-from mvma2d.deck.model import JOINT_NAMES, Deck
+from mvma2d.deck.model import COORDINATE_LABELS, JOINT_NAMES, Deck
 from mvma2d.deck.validate import validate
 from mvma2d.errors import DeckError, DeckIssue, DeckWarning, SimulationError
 from mvma2d.pack import Model, pack, vehicle_at
@@ -28,9 +28,7 @@ __all__ = ["simulate"]
 #: integration steps per call of the core between progress and time-limit checks
 CHUNK = 500
 
-_COORDINATES = ("upper torso x (X2)", "upper torso z (Z2)", "head angle", "upper torso angle",
-                "middle torso angle", "lower torso angle", "upper leg angle", "lower leg angle",
-                "upper arm angle", "lower arm angle", "neck angle", "neck length", "shoulder xs", "shoulder zs")
+
 _CAUSES = {
     L.ST_SINGULAR: ("the mass matrix is singular",
                     "a body with no mass or inertia, a zero neck length, or a matrix error bound (card 102 "
@@ -309,7 +307,7 @@ def simulate(deck: Deck, *, progress: Callable[[float], None] | None = None) -> 
         else:
             what, cause = _CAUSES[int(status[0])]
             detail = int(status[2])
-            quantity = _COORDINATES[detail % L.NQ] if detail >= 0 else None
+            quantity = COORDINATE_LABELS[detail % L.NQ] if detail >= 0 else None
             if status[0] == L.ST_RUNAWAY and quantity:
                 quantity += " rate"
         result.completed = False

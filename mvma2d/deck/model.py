@@ -32,6 +32,15 @@ JOINT_NAMES = (
 #: Muscle sites: the eight joints (cards 227-234), then the shoulder link
 #: angle (235), the shoulder excursion (236) and the neck axial element (237).
 MUSCLE_SITES = JOINT_NAMES + ("shoulder_link", "shoulder_excursion", "neck_axial")
+#: the 14 generalized coordinates in mvma2d.core.layout's order (the nine link angles are the
+#: eight bodies' and the neck's)
+COORDINATE_NAMES = ("X2", "Z2") + BODY_NAMES + ("neck", "neck_length", "shoulder_x", "shoulder_z")
+#: the same names as result tables, printouts and messages spell them: one label per name
+BODY_LABELS = tuple(n.replace("_", " ") for n in BODY_NAMES)
+JOINT_LABELS = ("head-neck", "neck-upper torso", "upper spine", "lower spine", "hip", "knee", "shoulder", "elbow")
+MUSCLE_SITE_LABELS = JOINT_LABELS + ("shoulder link", "shoulder excursion", "neck axial")
+COORDINATE_LABELS = ("upper torso x (X2)", "upper torso z (Z2)") + tuple(f"{n} angle" for n in BODY_LABELS) + (
+    "neck angle", "neck length", "shoulder xs", "shoulder zs")
 MATERIAL_FAMILIES = ("ellipse", "region", "webbing")
 CURVE_ROLES = ("static", "spike", "g_ratio", "r_ratio")
 #: Output categories in the default printing order (Figure 13-13).

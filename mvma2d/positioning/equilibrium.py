@@ -29,7 +29,7 @@ from mvma2d.core import layout as L
 from mvma2d.core import linkage as cl
 from mvma2d.core import vehicle as cv
 from mvma2d.deck import units
-from mvma2d.deck.model import BODY_NAMES, JOINT_NAMES, Deck, Table
+from mvma2d.deck.model import COORDINATE_NAMES, JOINT_NAMES, Deck, Table
 from mvma2d.deck.validate import validate
 from mvma2d.errors import DeckError
 from mvma2d.io.cards import format_number
@@ -37,8 +37,8 @@ from mvma2d.pack import pack
 from mvma2d.simulate import KernelRun, vehicle_history
 
 #: the 14 coordinates by name, in the core's order (mvma2d.core.layout)
-LINKS = BODY_NAMES + ("neck",)
-COORDINATES = ("X2", "Z2") + LINKS + ("neck_length", "shoulder_x", "shoulder_z")
+LINKS = COORDINATE_NAMES[L.TH1:L.THN + 1]
+COORDINATES = COORDINATE_NAMES
 #: what solve_equilibrium moves unless told: the upper torso, the torso and legs (slide 7-10), and the
 #: arms with the shoulder coordinates, whose spring must carry the arms' weight. Not the neck length:
 #: the neck spring's unstretched length is the initial one, so no initial length loads it.

@@ -36,21 +36,20 @@ import pandas as pd
 from mvma2d.core import layout as L
 from mvma2d.core import linkage as cl
 from mvma2d.core import vehicle as cv
-from mvma2d.deck.model import MUSCLE_SITES
+from mvma2d.deck.model import BODY_LABELS, JOINT_LABELS, MUSCLE_SITE_LABELS, MUSCLE_SITES
 from mvma2d.results import frames
 from mvma2d.results.format import edit_accelerations, time_ms, unit
 
 #: the eight bodies in the tutorial's order (body b's angle is coordinate TH1 + b)
-BODIES = ("head", "upper torso", "middle torso", "lower torso", "upper leg", "lower leg", "upper arm",
-          "lower arm")
+BODIES = BODY_LABELS
 #: the nine link angles TH1..THN
 LINKS = BODIES + ("neck",)
 #: joint points 8-15 of mvma2d.core.linkage (category 13, 14)
 JOINT_POINTS = ("upper neck", "lower neck", "upper spine", "lower spine", "hip", "knee", "shoulder", "elbow")
 #: the eight body joints (relative angles, torques, energies), layout.py's order
-JOINTS = ("head-neck", "neck-upper torso", "upper spine", "lower spine", "hip", "knee", "shoulder", "elbow")
+JOINTS = JOINT_LABELS
 #: the eleven muscle sites, in mvma2d.deck.model.MUSCLE_SITES order
-SITES = JOINTS + ("shoulder link", "shoulder excursion", "neck axial")
+SITES = MUSCLE_SITE_LABELS
 assert len(SITES) == len(MUSCLE_SITES) == L.N_MUSCLE_SITE
 #: quantity kind of each muscle site's tension
 SITE_KINDS = ("torque",) * (L.MS_SHOULDER_LINK + 1) + ("force", "force")
