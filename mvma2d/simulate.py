@@ -176,6 +176,16 @@ class KernelRun:
         self.material_state = np.zeros((2 * n_contacts, cmat.N_MATERIAL_STATE))
         self.rec_contact = np.full((n_out, n_contacts, L.N_CONTACT_OUT), np.nan)
 
+    @property
+    def q(self) -> np.ndarray:
+        """The coordinates reached (a view: writing moves the state the next step starts from)."""
+        return self.y[:L.NQ]
+
+    @property
+    def qd(self) -> np.ndarray:
+        """Their rates (a view, like ``q``)."""
+        return self.y[L.NQ:2 * L.NQ]
+
     def histories(self, reached: int) -> dict:
         """The histories of a Result, for steps 0 to ``reached`` (the last step recorded)."""
         tc = self.model.time

@@ -222,7 +222,8 @@ class TimeZero:
         run = KernelRun(model, vehicle_history(model, tc.start + np.arange(3) * (0.5 * tc.step)))
         run.advance(0, 1)
         self.last_model, self.last_run = model, run     # for drawing what was evaluated
-        q, qd, qdd = run.rec_y[0, :L.NQ], run.rec_y[0, L.NQ:2 * L.NQ], run.rec_qdd[0]
+        first = {name: rows[0] for name, rows in run.histories(0).items()}
+        q, qd, qdd = first["q"], first["qd"], first["qdd"]
         g = model.gravity
         pos, vel, acc = (np.empty((1, cl.NP, 2)) for _ in range(3))
         cl.point_motion(model.linkage, q[None].copy(), qd[None].copy(), qdd[None].copy(), pos, vel, acc)
@@ -231,12 +232,12 @@ class TimeZero:
         masses = np.zeros(cl.NP)
         cl.point_masses(model.linkage, masses)
         c = model.contacts
-        out = run.rec_contact[0]
+        out = first["contacts"]
         n_line = c.pairs.shape[0]
         force = np.nan_to_num(out[:n_line, [L.CO_FX, L.CO_FZ]]).sum(axis=0)   # ellipse pairs are internal
         rows = [(a, b, s, out[k, L.CO_DEFLECTION] / self.length_unit, out[k, L.CO_NORMAL] / self.force_unit)
                 for k, (a, b, s) in enumerate(c.interaction_names()) if np.nan_to_num(out[k, L.CO_NORMAL]) > 0]
-        torques = run.rec_el[0, L.EL_JOINT:L.EL_JOINT + L.NJ * L.N_JOINT_COMPONENTS].reshape(L.NJ, -1).sum(axis=1)
+        torques = first["elements"][L.EL_JOINT:L.EL_JOINT + L.NJ * L.N_JOINT_COMPONENTS].reshape(L.NJ, -1).sum(axis=1)
         return Residuals(
             angular_accelerations={name: float(qdd[L.TH1 + i]) for i, name in enumerate(LINKS)},
             upper_torso_acceleration=along @ qdd[[L.X2, L.Z2]] / g,
@@ -268,27 +269,26 @@ def settle(evaluate: TimeZero, free, duration: float = 0.3) -> dict:
     tc = model.time
     run = KernelRun(model, vehicle_history(model, tc.start + np.arange(2 * tc.n_steps + 1) * (0.5 * tc.step)))
     held = np.array([name not in free for name in COORDINATES])
-    q0 = run.y[:L.NQ].copy()
+    q0 = run.q.copy()
     M, h = np.empty((L.NQ, L.NQ)), np.empty(L.NQ)
     previous = 0.0
     for step in range(tc.n_steps):
         run.advance(step, step + 1)
         if run.status[0] != L.ST_OK:
             break
-        y = run.y
-        y[:L.NQ][held] = q0[held]
-        y[L.NQ:2 * L.NQ][held] = 0.0
-        qd = y[L.NQ:2 * L.NQ]
-        cl.mass_matrix(model.linkage, y[:L.NQ].copy(), qd.copy(), M, h)
+        run.q[held] = q0[held]
+        run.qd[held] = 0.0
+        qd = run.qd
+        cl.mass_matrix(model.linkage, run.q.copy(), qd.copy(), M, h)
         kinetic = 0.5 * qd @ M @ qd
         if kinetic < previous:          # past a peak: stop everything and fall again from here
-            y[L.NQ:2 * L.NQ] = 0.0
+            run.qd[:] = 0.0
             kinetic = 0.0
         previous = kinetic
     pitch = model.vehicle.theta0
     system = deck.controls.units
     length = units.to_si("length", system)
-    q = run.y[:L.NQ]
+    q = run.q
     c, s_ = math.cos(pitch), math.sin(pitch)
     dx, dz = q[L.X2] - model.vehicle.x0, q[L.Z2] - model.vehicle.z0
     values = {"X2": (dx * c + dz * s_) / length, "Z2": (-dx * s_ + dz * c) / length,

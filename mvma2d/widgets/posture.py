@@ -6,7 +6,6 @@ import time
 
 import ipywidgets as w
 
-from mvma2d.core import layout as L
 from mvma2d.deck import units
 from mvma2d.deck.model import Deck
 from mvma2d.plot.printer_plot import geometry
@@ -92,8 +91,9 @@ class PostureEditor(Editor):
         metres = units.to_si("length", self.deck.controls.output_units or self.deck.controls.units)
         newtons = self.evaluate.force_unit
         vehicle = run.vehicle_half[0]
-        geo = geometry(model, run.rec_y[0, :L.NQ], vehicle, model.time.start, metres)
-        arrows = contact_arrows(run.rec_contact[0], vehicle, metres, newtons)
+        first = run.histories(0)
+        geo = geometry(model, first["q"][0], vehicle, model.time.start, metres)
+        arrows = contact_arrows(first["contacts"][0], vehicle, metres, newtons)
         limits = frame_limits(geo.outline_points())
         width = limits[0][1] - limits[0][0]
         scale = 0.15 * width / self.residuals.weight if self.residuals.weight > 0 else 0.0
