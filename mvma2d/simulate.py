@@ -10,7 +10,6 @@ from collections.abc import Callable
 
 import numpy as np
 
-from mvma2d.contact_pack import start_penetrations
 from mvma2d.core import contact as cc
 from mvma2d.core import integrate as ci
 from mvma2d.core import layout as L
@@ -19,7 +18,7 @@ from mvma2d.deck import units
 from mvma2d.deck.model import COORDINATE_LABELS, JOINT_NAMES, Deck
 from mvma2d.deck.validate import validate
 from mvma2d.errors import DeckError, DeckIssue, DeckWarning, SimulationError
-from mvma2d.pack import Model, pack, vehicle_at
+from mvma2d.pack import Model, pack, start_penetrations, vehicle_at
 from mvma2d.results.energy import RESIDUAL_LIMIT, EnergyAccount, energy_account
 from mvma2d.results.result import Result
 

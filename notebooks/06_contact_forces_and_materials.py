@@ -48,7 +48,7 @@ import mvma2d
 from mvma2d.core import materials as cm
 from mvma2d.deck.model import Interaction, Region, Segment, SegmentPosition
 from mvma2d.deck.validate import curve_value
-from mvma2d.materials_pack import pack_materials
+from mvma2d.pack import pack_materials
 from mvma2d.plot.printer_plot import deck_geometry
 
 ROOT = next(p for p in [Path.cwd(), *Path.cwd().parents] if (p / "decks").is_dir())

@@ -57,7 +57,7 @@ import mvma2d
 from mvma2d.core import linkage as cl
 from mvma2d.core import materials as cm
 from mvma2d.deck.model import BODY_NAMES
-from mvma2d.materials_pack import pack_materials
+from mvma2d.pack import pack_materials
 from mvma2d.plot import stick
 from mvma2d.plot.printer_plot import deck_geometry
 

@@ -47,7 +47,7 @@ import mvma2d
 from mvma2d.core import layout as L
 from mvma2d.core import linkage as cl
 from mvma2d.core import materials as cm
-from mvma2d.materials_pack import pack_materials
+from mvma2d.pack import pack_materials
 from mvma2d.plot.printer_plot import deck_geometry, printer_plot
 from mvma2d.results.vehicle import crash_pulse
 

@@ -39,7 +39,7 @@ import numpy as np
 import mvma2d
 from mvma2d.core import materials as cm
 from mvma2d.core.contact import edge_factor
-from mvma2d.materials_pack import pack_materials
+from mvma2d.pack import pack_materials
 from mvma2d.post.injury import hic
 warnings.simplefilter("ignore")
 deck = mvma2d.load_deck(r"{deck}")

@@ -9,8 +9,7 @@ import pytest
 
 import mvma2d
 from mvma2d.cli import main
-from mvma2d.contact_pack import initial_deflections
-from mvma2d.pack import pack, vehicle_at
+from mvma2d.pack import initial_deflections, pack, vehicle_at
 from mvma2d.simulate import start_issues
 from tests.conftest import DECKS
 

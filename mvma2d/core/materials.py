@@ -6,7 +6,7 @@ case forces stay in N and energies come out in N per unit strain).
 
 Arrays (all float64; indices stored as floats and read with ``int()``)
 ---------------------------------------------------------------------
-* ``materials[m, MAT_*]``: one row per material (:mod:`mvma2d.materials_pack`
+* ``materials[m, MAT_*]``: one row per material (:mod:`mvma2d.pack.materials`
   builds them from a deck, SI); ``MAT_RIGID`` marks a rigid element.
 * ``curves[c, CUR_*]``: one row per curve, its points ``points[k, PT_X/PT_Y]``
   for ``k`` in ``start .. start + count - 1``.  A table (``CURVE_TABLE``) is

@@ -72,8 +72,7 @@ from mvma2d.core import linkage as cl
 from mvma2d.core import materials as cm
 from mvma2d.deck import units
 from mvma2d.deck.model import Curve, Deck, Ellipse, Material
-from mvma2d.materials_pack import pack_materials
-from mvma2d.pack import gravity_si, linkage_parameters
+from mvma2d.pack import gravity_si, linkage_parameters, pack_materials
 
 __all__ = [
     "BalanceWeights", "InteriorLine", "SeriesDeflection", "ellipse_deflection",

@@ -47,7 +47,7 @@ from mvma2d.core.materials import (
 )
 from mvma2d.deck.model import Curve, Deck, Material, ThreeBeltSystem
 from mvma2d.deck.validate import validate
-from mvma2d.materials_pack import pack_materials, shared_controls
+from mvma2d.pack import pack_materials, shared_controls
 
 IN = 0.0254                # [m]
 LB = 4.4482216152605       # [N]

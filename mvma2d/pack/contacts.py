@@ -22,7 +22,7 @@ from mvma2d.core import vehicle as cv
 from mvma2d.deck import units
 from mvma2d.deck.model import Deck
 from mvma2d.errors import DeckIssue
-from mvma2d.materials_pack import pack_materials, shared_controls
+from mvma2d.pack.materials import pack_materials, shared_controls
 
 N_ELLIPSE_CLASSES = 5
 N_REGION_CLASSES = 10

@@ -10,13 +10,13 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from mvma2d.contact_pack import ContactModel, contact_model
 from mvma2d.core import layout as L
 from mvma2d.core import linkage as cl
 from mvma2d.core import vehicle as cv
 from mvma2d.core.contact import FRICTION_RAMP_LIMIT
 from mvma2d.deck import units
 from mvma2d.deck.model import MUSCLE_SITES, Deck, Muscle, Table
+from mvma2d.pack.contacts import ContactModel, contact_model
 
 STANDARD_GRAVITY = {units.ENGLISH: 32.174, units.METRIC: 9.80665}  # ft/s^2, m/s^2 (slide 12-7)
 

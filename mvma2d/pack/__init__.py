@@ -1,0 +1,30 @@
+"""The only bridge from the deck into the core: ``pack(deck)`` -> a Model of SI arrays.
+
+``model.py`` packs the linkage, joints, neck, shoulder, muscles, head force, vehicle motion and
+time control; ``contacts.py`` the ellipses, regions and card 106 interactions (with the start
+position's penetrations); ``materials.py`` the Module 6 materials and curves. Everything outside
+this package imports from here.
+"""
+
+from mvma2d.pack.contacts import (
+    ContactModel,
+    initial_deflections,
+    material_reach,
+    start_penetrations,
+)
+from mvma2d.pack.materials import MaterialArrays, pack_materials, shared_controls, webbing_in_strain
+from mvma2d.pack.model import (
+    FRICTION_RAMP_LIMIT,
+    ForceModel,
+    Model,
+    TimeControl,
+    gravity_si,
+    linkage_parameters,
+    pack,
+    stable_friction_thresholds,
+    vehicle_at,
+)
+
+__all__ = ["ContactModel", "initial_deflections", "material_reach", "start_penetrations", "MaterialArrays",
+           "pack_materials", "shared_controls", "webbing_in_strain", "FRICTION_RAMP_LIMIT", "ForceModel", "Model",
+           "TimeControl", "gravity_si", "linkage_parameters", "pack", "stable_friction_thresholds", "vehicle_at"]
