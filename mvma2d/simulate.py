@@ -156,57 +156,57 @@ class KernelRun:
     def __init__(self, model: Model, vehicle_half: np.ndarray):
         tc = model.time
         self.model, self.vehicle_half = model, vehicle_half
-        self.contact = model.contacts.kernel_arrays()
+        self.layout, self.applied = model.layout, model.applied
+        self.submodels = model.submodels()
         n_contacts = model.contacts.n_interactions
         n_out = tc.n_steps // tc.output_every + 1
-        self.y = np.zeros(ci.state_size(n_contacts))
-        self.y[:L.NQ] = model.q0
-        self.y[L.NQ:2 * L.NQ] = model.qd0
-        self.rec_y = np.full((n_out, self.y.shape[0]), np.nan)
+        self.y = np.zeros(self.layout.size)
+        self.y[self.layout.q] = model.q0
+        self.y[self.layout.qd] = model.qd0
+        self.rec_y = np.full((n_out, self.layout.size), np.nan)
         self.rec_qdd = np.full((n_out, L.NQ), np.nan)
         self.rec_el = np.full((n_out, L.N_ELEMENT), np.nan)
-        self.mu = np.full((tc.n_steps + 1, L.N_MU), np.nan)
-        self.jstate = np.zeros((L.NJ, L.N_JOINT_STATE))
-        self.sstate = np.zeros(L.N_SHOULDER_STATE)
-        self.mstate = np.zeros((L.N_MUSCLE_SITE, L.N_MUSCLE_STATE))
-        self.status = np.zeros(4, dtype=np.int64)
-        self.contact_state = np.zeros((n_contacts, L.N_CONTACT_STATE))
-        self.contact_state[:, L.CS_SPLIT] = -1.0  # no previous split to start the first search from
-        self.material_state = np.zeros((2 * n_contacts, cmat.N_MATERIAL_STATE))
         self.rec_contact = np.full((n_out, n_contacts, L.N_CONTACT_OUT), np.nan)
+        self.rec_applied = np.full((n_out, self.applied.n, L.N_APPLIED), np.nan)
+        self.mu = np.full((tc.n_steps + 1, L.N_MU), np.nan)
+        self.status = np.zeros(4, dtype=np.int64)
 
     @property
     def q(self) -> np.ndarray:
         """The coordinates reached (a view: writing moves the state the next step starts from)."""
-        return self.y[:L.NQ]
+        return self.y[self.layout.q]
 
     @property
     def qd(self) -> np.ndarray:
         """Their rates (a view, like ``q``)."""
-        return self.y[L.NQ:2 * L.NQ]
+        return self.y[self.layout.qd]
+
+    @property
+    def material_state(self) -> np.ndarray:
+        """The contact materials' path state (two per interaction)."""
+        return self.submodels.contacts.material_state
 
     def histories(self, reached: int) -> dict:
         """The histories of a Result, for steps 0 to ``reached`` (the last step recorded)."""
-        tc = self.model.time
+        tc, lay = self.model.time, self.layout
         rows = reached // tc.output_every + 1 if reached >= 0 else 0
         y = self.rec_y[:rows]
         return {
             "step_time": step_times(self.model)[:reached + 1], "step_vehicle": self.vehicle_half[::2][:reached + 1],
-            "mu": self.mu[:reached + 1], "q": y[:, :L.NQ], "qd": y[:, L.NQ:2 * L.NQ],
-            "energy": y[:, 2 * L.NQ:2 * L.NQ + L.N_ENERGY],
-            "contact_energy": y[:, 2 * L.NQ + L.N_ENERGY:].reshape(rows, len(self.contact_state), L.N_CONTACT_ENERGY),
+            "mu": self.mu[:reached + 1], "q": y[:, lay.q], "qd": y[:, lay.qd], "energy": y[:, lay.energy],
+            "contact_energy": y[:, lay.contact_energy].reshape(rows, self.model.contacts.n_interactions,
+                                                                  L.N_CONTACT_ENERGY),
             "qdd": self.rec_qdd[:rows], "elements": self.rec_el[:rows], "contacts": self.rec_contact[:rows],
+            "applied": self.rec_applied[:rows],
         }
 
     def advance(self, first: int, last: int) -> None:
         """Integration steps ``first`` to ``last - 1`` (recording as they go)."""
-        m, f = self.model, self.model.forces
+        m = self.model
         tc = m.time
-        ci.run(first, last, tc.start, tc.step, tc.output_every, self.y, m.linkage, f.joints, f.neck, f.shoulder,
-               f.muscles, f.muscle_time, f.muscle_value, f.muscle_start, f.reference, f.head, f.head_time,
-               f.head_value, f.head_start, self.jstate, self.sstate, self.mstate, self.rec_y, self.rec_qdd,
-               self.rec_el, self.mu, self.status, self.vehicle_half, self.contact, self.contact_state,
-               self.material_state, self.rec_contact)
+        ci.run(first, last, tc.start, tc.step, tc.output_every, self.y, self.submodels, m.linkage,
+               self.vehicle_half, self.rec_y, self.rec_qdd, self.rec_el, self.rec_contact, self.rec_applied,
+               self.mu, self.status)
 
 
 def start_issues(deck: Deck, file: str | None = None) -> list[DeckIssue]:

@@ -31,6 +31,10 @@ from mvma2d.core import contact as cc
 from mvma2d.core import materials as cmat
 from mvma2d.core._jit import jit
 from mvma2d.core.layout import (
+    AP_FX,
+    AP_FZ,
+    AP_X,
+    AP_Z,
     CC_FRICTION_SPEED,
     CC_ITERATIONS,
     CC_LARGEST,
@@ -160,7 +164,7 @@ def place_segments(t, vrow, vehicle, segments, motion, motion_start, placed):
 
 
 @jit
-def _segment_geometry(pair, q, qd, pos, jac, ellipses, segments, placed, pairs, full):
+def segment_geometry(pair, q, qd, pos, jac, ellipses, segments, placed, pairs, full):
     """Deflection, contact point and rates of ellipse-segment pair ``pair``.
 
     Unless ``full``, a pair whose ellipse cannot reach the line (its centre
@@ -225,7 +229,7 @@ def _split(materials, curves, points, m1, m2, k, d, contact_state, material_stat
 @jit
 def add_contact_forces(t, vrow, vehicle, q, qd, pos, jac, ellipses, segments, motion, motion_start, pairs,
                        body_pairs, friction, materials, curves, points, controls, placed, contact_state,
-                       material_state, Q, out, record, power):
+                       material_state, Q, out, record, power, applied, applied_start):
     """Add every contact force to the generalized forces ``Q``; returns the moving regions' supplied power [W].
 
     Parameters
@@ -266,6 +270,9 @@ def add_contact_forces(t, vrow, vehicle, q, qd, pos, jac, ellipses, segments, mo
         ``F = -N n + T t`` and ``v_p - v_s = rate n + slide t``, so their sum is exactly the
         contact force's power on the occupant relative to the vehicle,
         ``F . (v_p - v_vehicle(p)) = -N rate + T slide + F . (v_s - v_vehicle(p))``.
+    applied : ndarray (n_applied, N_APPLIED)
+        The applied force record: from row ``applied_start``, when ``record``, the force on each
+        ellipse-segment pair's body, then both sides of each ellipse pair (first, second).
     """
     supplied = 0.0
     n = pairs.shape[0]
@@ -273,7 +280,7 @@ def add_contact_forces(t, vrow, vehicle, q, qd, pos, jac, ellipses, segments, mo
     vx0, vz0, w0 = vehicle[vrow, VX], vehicle[vrow, VZ], vehicle[vrow, OMEGA]
     place_segments(t, vrow, vehicle, segments, motion, motion_start, placed)
     for k in range(n):
-        d, px, pz, s, edge, tx, tz, nx, nz, rate, slide, th, gx, gz = _segment_geometry(
+        d, px, pz, s, edge, tx, tz, nx, nz, rate, slide, th, gx, gz = segment_geometry(
             k, q, qd, pos, jac, ellipses, segments, placed, pairs, record)
         e = pairs[k, 0]
         g = pairs[k, 1]
@@ -310,6 +317,7 @@ def add_contact_forces(t, vrow, vehicle, q, qd, pos, jac, ellipses, segments, mo
             xi, zeta = body_coordinates(body, th, gx, gz, px, pz)
             _record(out, k, d if state == cc.PS_REAL else 0.0, d1, d2, rate, normal, tangential, s, px, pz,
                     xi, zeta, edge, state, fx, fz)
+            record_applied(applied, applied_start + k, px, pz, fx, fz)
     for j in range(body_pairs.shape[0]):
         k = n + j
         e1 = body_pairs[j, 0]
@@ -335,7 +343,19 @@ def add_contact_forces(t, vrow, vehicle, q, qd, pos, jac, ellipses, segments, mo
             xi, zeta = body_coordinates(b1, th1, g1x, g1z, a1x, a1z)
             _record(out, k, max(delta, 0.0), d1, d2, rate, force, 0.0, math.nan, a1x, a1z, xi, zeta, 1.0,
                     cc.PS_REAL if delta > 0.0 else cc.PS_CLEAR, -force * nx, -force * nz)
+            row = applied_start + n + 2 * j
+            record_applied(applied, row, a1x, a1z, -force * nx, -force * nz)
+            record_applied(applied, row + 1, a2x, a2z, force * nx, force * nz)
     return supplied
+
+
+@jit
+def record_applied(applied, row, x, z, fx, fz):
+    """Row ``row`` of the applied force record: a force (fx, fz) on a body at (x, z), inertial."""
+    applied[row, AP_X] = x
+    applied[row, AP_Z] = z
+    applied[row, AP_FX] = fx
+    applied[row, AP_FZ] = fz
 
 
 @jit
@@ -369,8 +389,8 @@ def update_contacts(t, vrow, vehicle, q, qd, pos, jac, ellipses, segments, motio
     n = pairs.shape[0]
     place_segments(t, vrow, vehicle, segments, motion, motion_start, placed)
     for k in range(n):
-        # bool(False), not the literal False: one compiled _segment_geometry serves both callers
-        d, px, pz, s, edge, tx, tz, nx, nz, rate, slide, th, gx, gz = _segment_geometry(
+        # bool(False), not the literal False: one compiled segment_geometry serves both callers
+        d, px, pz, s, edge, tx, tz, nx, nz, rate, slide, th, gx, gz = segment_geometry(
             k, q, qd, pos, jac, ellipses, segments, placed, pairs, bool(False))  # noqa: UP018
         e = pairs[k, 0]
         g = pairs[k, 1]

@@ -6,6 +6,21 @@ the tutorial draws them: a direction at angle th is (cos th, -sin th)), neck
 length Ln, shoulder excursion xs, zs in the upper torso frame. SI: m, rad.
 """
 
+
+def blocks(*sizes):
+    """Offsets of consecutive blocks of the given sizes, and their total: ``((0, s0, s0 + s1, ...), total)``.
+
+    Every fixed offset of the state and the records is computed with it, so none is summed by hand;
+    the packer places the blocks whose size depends on the model (``mvma2d.pack.StateLayout``).
+    """
+    offsets = []
+    total = 0
+    for size in sizes:
+        offsets.append(total)
+        total += size
+    return tuple(offsets), total
+
+
 # generalized coordinates
 X2, Z2 = 0, 1
 TH1, TH2, TH3, TH4, TH5, TH6, TH7, TH8 = 2, 3, 4, 5, 6, 7, 8, 9
@@ -117,20 +132,20 @@ N_HEAD_FORCE = 4
 # energies integrated with the motion [J] (the energy account, mvma2d.results.energy): what
 # the dampers absorbed (>= 0), then the work done on the occupant relative to the vehicle by
 # each force element, by gravity and by the vehicle's motion (the inertial load)
-E_FRICTION = 0           # absorbed by the friction of the eight joints
-E_VISCOUS = 8            # absorbed by their viscous dampers
-E_MUSCLE = 16            # absorbed by the eleven muscle dampers (MUSCLE_SITES order)
-E_NECK_DAMPER = 27
-E_SHOULDER_DAMPER = 28
-E_JOINT_WORK = 29        # work of each joint's resistance torque (elastic, stops, friction, viscous)
-E_MUSCLE_WORK = 37       # work of each muscle
-E_NECK_WORK = 48         # neck axial spring and damper
-E_SHOULDER_WORK = 49     # shoulder springs and damper
-E_HEAD_FORCE_WORK = 50   # head applied force (cards 605, 606)
-E_GRAVITY_WORK = 51      # gravity, relative to the vehicle
-E_VEHICLE_WORK = 52      # the inertial load of the vehicle's motion
-E_SUPPLIED = 53          # positive part of the work of gravity, the vehicle, the head force and moving regions
-N_ENERGY = 54
+(E_FRICTION,             # absorbed by the friction of the eight joints
+ E_VISCOUS,              # absorbed by their viscous dampers
+ E_MUSCLE,               # absorbed by the eleven muscle dampers (MUSCLE_SITES order)
+ E_NECK_DAMPER,
+ E_SHOULDER_DAMPER,
+ E_JOINT_WORK,           # work of each joint's resistance torque (elastic, stops, friction, viscous)
+ E_MUSCLE_WORK,          # work of each muscle
+ E_NECK_WORK,            # neck axial spring and damper
+ E_SHOULDER_WORK,        # shoulder springs and damper
+ E_HEAD_FORCE_WORK,      # head applied force (cards 605, 606)
+ E_GRAVITY_WORK,         # gravity, relative to the vehicle
+ E_VEHICLE_WORK,         # the inertial load of the vehicle's motion
+ E_SUPPLIED,             # positive part of the work of gravity, the vehicle, the head force and moving regions
+ ), N_ENERGY = blocks(NJ, NJ, N_MUSCLE_SITE, 1, 1, NJ, N_MUSCLE_SITE, 1, 1, 1, 1, 1, 1)
 # then, for each interaction (ellipse-segment pairs, then ellipse pairs), three more [J]
 EC_NORMAL = 0            # energy into the materials: normal force times deflection rate
 EC_FRICTION = 1          # absorbed by friction (>= 0)
@@ -138,16 +153,16 @@ EC_MOTION = 2            # work of the region's own motion relative to the vehic
 N_CONTACT_ENERGY = 3
 
 # element outputs recorded at each output time
-EL_JOINT = 0            # 8 joints x (elastic, stop, friction, viscous, muscle) [N-m]
-N_JOINT_COMPONENTS = 5
+N_JOINT_COMPONENTS = 5   # elastic, stop, friction, viscous, muscle [N-m]
 JC_MUSCLE = 4
-EL_NECK_SPRING = 40     # neck axial spring, damper, muscle [N]
-EL_NECK_DAMPER = 41
-EL_NECK_MUSCLE = 42
-EL_SHOULDER = 43        # shoulder spring x, z, damper x, z [N] (upper torso axes), excursion muscle [N], link muscle [N-m]
-EL_MUSCLE_TENSION = 49  # the eleven muscle tensions [N-m or N]
-EL_STOP_ENERGY = 60     # energy the eight joint stops would absorb on unloading now [J]
-N_ELEMENT = 68
+(EL_JOINT,               # 8 joints x N_JOINT_COMPONENTS [N-m]
+ EL_NECK_SPRING,         # neck axial spring, damper, muscle [N]
+ EL_NECK_DAMPER,
+ EL_NECK_MUSCLE,
+ EL_SHOULDER,            # shoulder spring x, z, damper x, z [N] (upper torso axes), excursion muscle [N], link muscle [N-m]
+ EL_MUSCLE_TENSION,      # the eleven muscle tensions [N-m or N]
+ EL_STOP_ENERGY,         # energy the eight joint stops would absorb on unloading now [J]
+ ), N_ELEMENT = blocks(NJ * N_JOINT_COMPONENTS, 1, 1, 1, 6, N_MUSCLE_SITE, NJ)
 
 # ---------------------------------------------------------------------------
 # mvma2d.core.interaction: contact ellipses, interior segments, interactions.
@@ -193,6 +208,12 @@ CO_EDGE = 11                # edge effectiveness factor
 CO_STATE = 12               # contact.PS_* that applied
 CO_FX, CO_FZ = 13, 14       # force on the (first) ellipse's body, inertial [N]
 N_CONTACT_OUT = 15
+# the applied external force record, at output times: one row for each force a submodel applies
+# to a body (an ellipse pair's two sides, the head force, ...); the packer gives each submodel
+# its rows and names them (mvma2d.pack.AppliedForces). Inertial axes.
+AP_X, AP_Z = 0, 1           # point of application [m]
+AP_FX, AP_FZ = 2, 3         # force on the body [N]
+N_APPLIED = 4
 # the MU record, kept at every integration step: inertial x, z accelerations of the head and
 # upper torso centres of mass and of the hip joint [m/s^2], then the head, upper torso and lower
 # torso angles [rad] (to resolve them along body axes)

@@ -15,8 +15,10 @@ from mvma2d.pack.contacts import (
 from mvma2d.pack.materials import MaterialArrays, pack_materials, shared_controls, webbing_in_strain
 from mvma2d.pack.model import (
     FRICTION_RAMP_LIMIT,
+    AppliedForces,
     ForceModel,
     Model,
+    StateLayout,
     TimeControl,
     gravity_si,
     linkage_parameters,
@@ -26,5 +28,6 @@ from mvma2d.pack.model import (
 )
 
 __all__ = ["ContactModel", "initial_deflections", "material_reach", "start_penetrations", "MaterialArrays",
-           "pack_materials", "shared_controls", "webbing_in_strain", "FRICTION_RAMP_LIMIT", "ForceModel", "Model",
-           "TimeControl", "gravity_si", "linkage_parameters", "pack", "stable_friction_thresholds", "vehicle_at"]
+           "pack_materials", "shared_controls", "webbing_in_strain", "FRICTION_RAMP_LIMIT", "AppliedForces",
+           "ForceModel", "Model", "StateLayout", "TimeControl", "gravity_si", "linkage_parameters", "pack",
+           "stable_friction_thresholds", "vehicle_at"]

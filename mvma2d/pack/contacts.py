@@ -56,12 +56,6 @@ class ContactModel:
         names = [(self.ellipse_names[e], *self.segment_names[g]) for e, g in self.pairs]
         return names + [(self.ellipse_names[a], self.ellipse_names[b], "") for a, b in self.body_pairs]
 
-    def kernel_arrays(self) -> tuple:
-        """The arrays in the order ``core.interaction`` takes them, with scratch for the placed segments."""
-        placed = np.zeros((self.segments.shape[0], 8))
-        return (self.ellipses, self.segments, self.motion, self.motion_start, self.pairs, self.body_pairs,
-                self.friction, self.materials, self.curves, self.points, self.controls, placed)
-
 
 def _listed(deck: Deck, first_kind: set[str], second_kind: set[str]) -> set[tuple[str, str]]:
     return {(i.first, i.second) for i in deck.interactions if i.first in first_kind and i.second in second_kind}
@@ -203,7 +197,7 @@ def initial_deflections(model: ContactModel, q0: np.ndarray, linkage: np.ndarray
     placed = np.zeros((model.segments.shape[0], 8))
     ci.place_segments(t0, 0, vehicle, model.segments, model.motion, model.motion_start, placed)
     for k in range(model.pairs.shape[0]):
-        d, *_, edge = ci._segment_geometry(k, q0, qd, pos, jac, model.ellipses, model.segments, placed,
+        d, *_, edge = ci.segment_geometry(k, q0, qd, pos, jac, model.ellipses, model.segments, placed,
                                            model.pairs, True)[:5]
         out[k] = d if (edge > 0.0 and d > 0.0) else 0.0
     return out

@@ -10,8 +10,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from mvma2d.core import integrate as ci
 from mvma2d.core import layout as L
 from mvma2d.core import linkage as cl
+from mvma2d.core import materials as cmat
+from mvma2d.core import submodels as sm
 from mvma2d.core import vehicle as cv
 from mvma2d.core.contact import FRICTION_RAMP_LIMIT
 from mvma2d.deck import units
@@ -55,6 +58,70 @@ class VehicleArrays:
 
 
 @dataclass
+class AppliedForces:
+    """Who applies each row of the applied force record (``core.layout.AP_*``) and to which body.
+
+    Every external force on the occupant has a row, whatever submodel applies it: one per
+    ellipse-segment interaction, two per ellipse pair (its first ellipse, then the second, which
+    takes the opposite force), one for the head force of cards 605, 606.
+    """
+
+    body: np.ndarray        # (n,) int64: body 0-7 the force acts on
+    source: list[str]       # the submodel: "contact" or "head force"
+    interaction: np.ndarray  # (n,) int64: the contact interaction (output order), -1 for others
+    ellipse: np.ndarray     # (n,) int64: the contact ellipse it acts on, -1 for others
+    reaction: np.ndarray    # (n,) bool: the second side of an ellipse pair
+
+    @property
+    def n(self) -> int:
+        return len(self.source)
+
+    def on(self, body: int) -> np.ndarray:
+        """Rows acting on ``body``."""
+        return np.flatnonzero(self.body == body)
+
+
+def applied_forces(contacts: ContactModel, head_force: bool) -> AppliedForces:
+    """The rows of the applied force record, in the order the submodels write them."""
+    bodies = contacts.ellipses[:, L.CE_BODY].astype(np.int64)
+    ellipse = [int(e) for e, _ in contacts.pairs]
+    interaction = list(range(len(ellipse)))
+    reaction = [False] * len(ellipse)
+    n = len(ellipse)
+    for j, (e1, e2) in enumerate(contacts.body_pairs):
+        ellipse += [int(e1), int(e2)]
+        interaction += [n + j, n + j]
+        reaction += [False, True]
+    source = ["contact"] * len(ellipse)
+    body = [int(bodies[e]) for e in ellipse]
+    if head_force:
+        source.append("head force")
+        body.append(L.HEAD)
+        ellipse.append(-1)
+        interaction.append(-1)
+        reaction.append(False)
+    return AppliedForces(np.array(body, dtype=np.int64), source, np.array(interaction, dtype=np.int64),
+                         np.array(ellipse, dtype=np.int64), np.array(reaction, dtype=bool))
+
+
+@dataclass
+class StateLayout:
+    """Where the blocks of the state ``y`` lie (the fixed ones from ``core.layout``, those whose
+    size depends on the model placed here)."""
+
+    q: slice
+    qd: slice
+    energy: slice            # N_ENERGY slots (``core.layout.E_*``)
+    contact_energy: slice    # N_CONTACT_ENERGY per interaction (``EC_*``)
+    size: int
+
+
+def state_layout(n_interactions: int) -> StateLayout:
+    (q, qd, energy, contact), size = L.blocks(L.NQ, L.NQ, L.N_ENERGY, L.N_CONTACT_ENERGY * n_interactions)
+    return StateLayout(slice(q, qd), slice(qd, energy), slice(energy, contact), slice(contact, size), size)
+
+
+@dataclass
 class Model:
     """Everything the core needs, in SI."""
 
@@ -66,6 +133,42 @@ class Model:
     qd0: np.ndarray         # (14,) their rates
     forces: ForceModel
     contacts: ContactModel
+
+    @property
+    def layout(self) -> StateLayout:
+        """The blocks of the state ``y`` (derived from the arrays, so it follows edits of them)."""
+        return state_layout(self.contacts.n_interactions)
+
+    @property
+    def applied(self) -> AppliedForces:
+        """The rows of the applied force record."""
+        return applied_forces(self.contacts, self.forces.head[L.HF_ON] != 0.0)
+
+    def submodels(self) -> ci.Submodels:
+        """The core's bundle of force submodels over these arrays, with fresh path state.
+
+        The parameter arrays are shared, not copied: a change to ``forces`` or ``contacts``
+        reaches the next bundle made.
+        """
+        f, c = self.forces, self.contacts
+        n = c.n_interactions
+        muscles = sm.Muscles(f.muscles, f.muscle_time, f.muscle_value, f.muscle_start, f.reference,
+                             np.zeros((L.N_MUSCLE_SITE, L.N_MUSCLE_STATE)))
+        state = np.zeros((n, L.N_CONTACT_STATE))
+        state[:, L.CS_SPLIT] = -1.0  # no previous split to start the first search from
+        layout, applied = self.layout, self.applied
+        head_row = applied.n - 1 if f.head[L.HF_ON] != 0.0 else 0
+        return ci.Submodels(
+            contacts=sm.Contacts(c.ellipses, c.segments, c.motion, c.motion_start, c.pairs, c.body_pairs,
+                                 c.friction, c.materials, c.curves, c.points, c.controls,
+                                 np.zeros((c.segments.shape[0], 8)), state,
+                                 np.zeros((2 * n, cmat.N_MATERIAL_STATE)), np.zeros((n, L.N_CONTACT_OUT)),
+                                 layout.contact_energy.start, 0),
+            joints=sm.Joints(f.joints, np.zeros((L.NJ, L.N_JOINT_STATE)), np.empty((L.NJ, L.N_JOINT_TORQUE)),
+                             muscles),
+            neck=sm.Neck(f.neck, muscles),
+            shoulder=sm.Shoulder(f.shoulder, np.zeros(L.N_SHOULDER_STATE), muscles),
+            head_force=sm.HeadForce(f.head, f.head_time, f.head_value, f.head_start, head_row))
 
 
 def gravity_si(deck: Deck) -> float:

@@ -142,7 +142,7 @@ def fit_frame(x_min: float, x_max: float, z_bottom: float, z_top: float, width: 
     return Frame(xc - xw / 2, xc + xw / 2, zc + zw / 2, zc - zw / 2, width, height)
 
 
-def _length_unit(deck) -> tuple[float, str, float]:
+def display_length_unit(deck) -> tuple[float, str, float]:
     """(metres per display unit, label, display units per input unit)."""
     system = deck.controls.output_units or deck.controls.units
     metres = units.to_si("length", system)
@@ -287,7 +287,7 @@ def render(geo: Geometry, frame: Frame, label: str, legend=()) -> str:
 
 def _frame_for(deck, geos, width, height) -> Frame:
     o = deck.output
-    _, _, factor = _length_unit(deck)
+    _, _, factor = display_length_unit(deck)
     width = DEFAULT_WIDTH if width is None else int(width)
     height = DEFAULT_HEIGHT if height is None else int(height)
     if o.plot_x_max > o.plot_x_min and o.plot_z_bottom > o.plot_z_top:
@@ -322,7 +322,7 @@ def result_geometries(result, times_ms=None) -> list[Geometry]:
     if times_ms is None:
         times_ms = plot_times(deck, float(t_ms[-1]))
     model = pack(deck)
-    metres, _, _ = _length_unit(deck)
+    metres, _, _ = display_length_unit(deck)
     q = result.histories["q"]
     out = []
     for t in list(times_ms)[:MAX_FRAMES]:
@@ -340,7 +340,7 @@ def printer_plot(result, times_ms=None, *, width: int | None = None, height: int
     """
     geos = result_geometries(result, times_ms)
     frame = _frame_for(result.deck, geos, width, height)
-    _, label, _ = _length_unit(result.deck)
+    _, label, _ = display_length_unit(result.deck)
     legend = _legend(result.deck)
     return [render(g, frame, label, legend) for g in geos]
 
@@ -359,7 +359,7 @@ def printer_plot_text(result, times_ms=None, *, width: int | None = None, height
 def deck_geometry(deck) -> Geometry:
     """The deck's initial posture (pack(deck).q0) and the vehicle at the start time, before any simulation."""
     model = pack(deck)
-    metres, _, _ = _length_unit(deck)
+    metres, _, _ = display_length_unit(deck)
     v0 = vehicle_at(model.vehicle, model.time, np.array([model.time.start]))[0]
     return geometry(model, model.q0, v0, model.time.start, metres)
 
@@ -367,6 +367,6 @@ def deck_geometry(deck) -> Geometry:
 def printer_plot_deck(deck, *, width: int | None = None, height: int | None = None, titles: bool = False) -> str:
     """The printer plot from the input alone (card 1500's first field): the initial posture at the start time."""
     geo = deck_geometry(deck)
-    _, label, _ = _length_unit(deck)
+    _, label, _ = display_length_unit(deck)
     page = render(geo, _frame_for(deck, [geo], width, height), label, _legend(deck))
     return _page(deck, [page]) if titles else page

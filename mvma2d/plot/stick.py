@@ -20,8 +20,7 @@ from matplotlib.patches import Ellipse
 from mvma2d.core import layout as L
 from mvma2d.core import linkage as cl
 from mvma2d.deck import units
-from mvma2d.pack import pack
-from mvma2d.plot.printer_plot import Geometry, _length_unit, geometry
+from mvma2d.plot.printer_plot import Geometry, display_length_unit, geometry
 from mvma2d.results import frames
 
 #: link lines as point pairs; the lower leg and arm end at twice their centre of mass
@@ -83,16 +82,18 @@ def frame_limits(points: np.ndarray, margin: float = 0.05):
     return (lo[0] - pad, hi[0] + pad), (lo[1] - pad, hi[1] + pad)
 
 
-def contact_arrows(contacts: np.ndarray, vehicle_row: np.ndarray, metres: float, newtons: float) -> list:
-    """(point, force) pairs in vehicle axes, display units, for the loaded contacts of one record row.
+def force_arrows(applied: np.ndarray, vehicle_row: np.ndarray, metres: float, newtons: float) -> list:
+    """(point, force) pairs in vehicle axes, display units, for the non-zero applied forces of one row.
 
-    ``contacts`` is one row of the contact record (interactions, ``N_CONTACT_OUT``), ``vehicle_row``
-    the vehicle state then (SI); ``metres`` and ``newtons`` are the display units' sizes.
+    ``applied`` is one row of the applied force record (forces, ``N_APPLIED``): every external
+    force on a body, whatever submodel applied it (an ellipse pair draws one arrow on each
+    body); ``vehicle_row`` the vehicle state then (SI); ``metres`` and ``newtons`` the display
+    units' sizes.
     """
     vehicle = np.asarray(vehicle_row, dtype=np.float64).reshape(1, -1)
-    force = np.nan_to_num(contacts[:, [L.CO_FX, L.CO_FZ]])
+    force = np.nan_to_num(applied[:, [L.AP_FX, L.AP_FZ]])
     keep = np.hypot(force[:, 0], force[:, 1]) > 0
-    points = frames.relative_position(vehicle, contacts[None, keep][..., [L.CO_X, L.CO_Z]])[0] / metres
+    points = frames.relative_position(vehicle, applied[None, keep][..., [L.AP_X, L.AP_Z]])[0] / metres
     along = frames.components_along_vehicle(vehicle, force[None, keep])[0] / newtons
     return list(zip(points, along))
 
@@ -117,15 +118,15 @@ def hatch_material_sides(ax, geo: Geometry, sides, depth: float, *, highlight=No
 
 
 class _Frames:
-    """The geometry and contact arrows of a result's output rows, packed once."""
+    """The geometry and force arrows of a result's output rows."""
 
     def __init__(self, result):
         self.result = result
-        self.model = pack(result.deck)
-        self.metres, self.label, _ = _length_unit(result.deck)
+        self.model = result.model
+        self.metres, self.label, _ = display_length_unit(result.deck)
         system = result.deck.controls.output_units or result.deck.controls.units
         self.newtons = units.to_si("force", system)
-        record = result.histories.get("contacts")
+        record = result.histories.get("applied")
         self.record = None if record is None or record.shape[1] == 0 else record
         self._geometries: dict[int, Geometry] = {}
 
@@ -142,14 +143,14 @@ class _Frames:
     def arrows(self, row: int) -> list:
         if self.record is None:
             return []
-        return contact_arrows(self.record[row], self.result.vehicle[row], self.metres, self.newtons)
+        return force_arrows(self.record[row], self.result.vehicle[row], self.metres, self.newtons)
 
     def typical_force(self) -> float:
-        """The median of the run's non-zero contact forces [force]: a few peaks must not
+        """The median of the run's non-zero applied forces [force]: a few peaks must not
         shrink every other arrow to nothing."""
         if self.record is None:
             return 0.0
-        f = np.nan_to_num(self.record[..., [L.CO_FX, L.CO_FZ]])
+        f = np.nan_to_num(self.record[..., [L.AP_FX, L.AP_FZ]])
         size = np.hypot(f[..., 0], f[..., 1])
         size = size[size > 0]
         return float(np.median(size)) / self.newtons if size.size else 0.0

@@ -86,7 +86,8 @@ class Residuals:
     upper_torso_acceleration, hip_acceleration : numpy.ndarray
         (x, z) linear accelerations along the vehicle axes [g].
     upward_force : float
-        Total contact force on the occupant against the vehicle's -z [force].
+        Total external force on the occupant against the vehicle's -z (contacts, the head force and any
+        other applied force; an ellipse pair is internal) [force].
     weight : float
         The occupant's weight [force].
     joint_torques : dict
@@ -120,7 +121,7 @@ class Residuals:
 
     @property
     def force_ratio(self) -> float:
-        """Total upward contact force over body weight."""
+        """Total upward external force over body weight."""
         return self.upward_force / self.weight
 
     @property
@@ -143,7 +144,7 @@ class Residuals:
         for name, a in (("upper torso", self.upper_torso_acceleration), ("hip", self.hip_acceleration)):
             rows += [(f"{name} x acceleration", a[0], "g"), (f"{name} z acceleration", a[1], "g"),
                      (f"{name} resultant acceleration", float(np.hypot(*a)), "g")]
-        rows += [("total upward contact force", self.upward_force, u.get("force", "")),
+        rows += [("total upward external force", self.upward_force, u.get("force", "")),
                  ("body weight", self.weight, u.get("force", "")),
                  ("upward force / weight", self.force_ratio, "ratio"),
                  ("weight less head on the unloaded neck", self.supported_weight, u.get("force", "")),
@@ -233,8 +234,8 @@ class TimeZero:
         cl.point_masses(model.linkage, masses)
         c = model.contacts
         out = first["contacts"]
-        n_line = c.pairs.shape[0]
-        force = np.nan_to_num(out[:n_line, [L.CO_FX, L.CO_FZ]]).sum(axis=0)   # ellipse pairs are internal
+        # every external force, whatever applied it; an ellipse pair's two sides cancel
+        force = np.nan_to_num(first["applied"][:, [L.AP_FX, L.AP_FZ]]).sum(axis=0)
         rows = [(a, b, s, out[k, L.CO_DEFLECTION] / self.length_unit, out[k, L.CO_NORMAL] / self.force_unit)
                 for k, (a, b, s) in enumerate(c.interaction_names()) if np.nan_to_num(out[k, L.CO_NORMAL]) > 0]
         torques = first["elements"][L.EL_JOINT:L.EL_JOINT + L.NJ * L.N_JOINT_COMPONENTS].reshape(L.NJ, -1).sum(axis=1)

@@ -17,7 +17,7 @@ from mvma2d.results.accelerations import (
     unfiltered_severity_indices,
 )
 from mvma2d.results.legs import femur_axial_load
-from mvma2d.results.occupant import JOINTS, RunView, ellipse_sides
+from mvma2d.results.occupant import JOINTS, RunView
 
 #: Figure 12-9, the eighteen standard indicators
 INDICATORS = (
@@ -139,19 +139,23 @@ def _indicator(result, run, k, acc, severity):
 
 
 def _deformable_ellipse(result, run, body):
-    """Summed contact force magnitude [N] and largest deflection share [m] of ``body``'s ellipses
-    that have a material, at output steps; (None, None) when it has none."""
-    c = run.model.contacts
+    """Summed force magnitude [N] on ``body``'s ellipses that have a material and their largest
+    deflection share [m], at output steps; (None, None) when it has none. The forces are the
+    applied force record's rows on those ellipses, whatever submodel applied them."""
+    c, applied = run.model.contacts, run.model.applied
     names = list(result.deck.ellipses)
     chosen = {k for k, name in enumerate(names)
               if int(c.ellipses[k, L.CE_BODY]) == body and result.deck.ellipses[name].material}
     if not chosen:
         return None, None
     out = run.result.histories["contacts"][:run.n]
+    record = np.nan_to_num(run.result.histories["applied"][:run.n])
     force, deflection = np.zeros((run.n, 2)), np.zeros(run.n)
-    for k, e, sign, share in ellipse_sides(c):
-        if e in chosen:
-            force += sign * np.nan_to_num(out[:, k, [L.CO_FX, L.CO_FZ]])
+    for row in np.flatnonzero(np.isin(applied.ellipse, list(chosen))):
+        force += record[:, row, [L.AP_FX, L.AP_FZ]]
+        k = applied.interaction[row]
+        if k >= 0:
+            share = L.CO_SECOND if applied.reaction[row] else L.CO_FIRST
             deflection = np.maximum(deflection, np.nan_to_num(out[:, k, share]))
     return np.hypot(force[:, 0], force[:, 1]), deflection
 

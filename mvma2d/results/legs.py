@@ -9,12 +9,13 @@ the way a load cell in a dummy's femur shaft reads it:
 * femur, cut at the sensor a distance ``s`` from the hip along the hip-knee
   line: the part beyond it is the upper-leg piece of mass ``m_s`` (card 1003),
   lumped at the middle of the piece between sensor and knee, plus the whole
-  lower leg; the contact forces on it are those on the lower leg's ellipses and
-  those on the upper leg's ellipses whose contact point lies beyond the cut.
+  lower leg; the external forces on it are those applied to the lower leg and
+  those applied to the upper leg at a point beyond the cut (contacts and any
+  other submodel's, from the applied force record).
 * tibia, cut at the knee (the model has no tibia sensor position): the lower leg.
 
 With ``a`` the inertial accelerations, ``g`` gravity (z down) and ``C`` the
-contact forces on the part, the force the proximal side exerts on the part is
+external forces on the part, the force the proximal side exerts on the part is
 ``F = sum m (a - g) - sum C``; the knee torque and the knee force between the
 femur piece and the lower leg are internal to it. Components: axial ``F . u``
 with ``u`` the unit vector from hip to knee (femur) or from knee to the lower
@@ -39,7 +40,7 @@ import pandas as pd
 from mvma2d.core import layout as L
 from mvma2d.core import linkage as cl
 from mvma2d.deck import units
-from mvma2d.results.occupant import RunView, ellipse_sides
+from mvma2d.results.occupant import RunView
 
 
 def _axes(tail: np.ndarray, head: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -49,20 +50,18 @@ def _axes(tail: np.ndarray, head: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return u, np.stack([-u[:, 1], u[:, 0]], axis=1)
 
 
-def _distal_contacts(run: RunView, hip: np.ndarray, u: np.ndarray, cut: float) -> tuple[np.ndarray, np.ndarray]:
-    """Contact forces (n, 2) on the lower leg, and on the upper leg beyond ``cut`` [m] from the hip."""
-    c = run.model.contacts
-    out = run.result.histories["contacts"][:run.n]
-    bodies = c.ellipses[:, L.CE_BODY].astype(int)
-    force = np.nan_to_num(out[..., [L.CO_FX, L.CO_FZ]])
-    point = np.nan_to_num(out[..., [L.CO_X, L.CO_Z]])
+def _distal_forces(run: RunView, hip: np.ndarray, u: np.ndarray, cut: float) -> tuple[np.ndarray, np.ndarray]:
+    """External forces (n, 2) on the lower leg, and on the upper leg beyond ``cut`` [m] from the hip
+    (every submodel's, from the applied force record)."""
+    applied = np.nan_to_num(run.result.histories["applied"][:run.n])
     lower, femur = np.zeros((run.n, 2)), np.zeros((run.n, 2))
-    for k, e, sign, _ in ellipse_sides(c):
-        if bodies[e] == L.LOWER_LEG:
-            lower += sign * force[:, k]
-        elif bodies[e] == L.UPPER_LEG:
-            beyond = np.sum((point[:, k] - hip) * u, axis=1) > cut
-            femur += sign * force[:, k] * beyond[:, None]
+    for k, body in enumerate(run.model.applied.body):
+        force = applied[:, k, [L.AP_FX, L.AP_FZ]]
+        if body == L.LOWER_LEG:
+            lower += force
+        elif body == L.UPPER_LEG:
+            beyond = np.sum((applied[:, k, [L.AP_X, L.AP_Z]] - hip) * u, axis=1) > cut
+            femur += force * beyond[:, None]
     return lower, femur
 
 
@@ -93,10 +92,10 @@ def leg_loads(result, run: RunView | None = None) -> dict[str, np.ndarray]:
     f = 0.5 * (cut + length) / length
     piece_acc = (1.0 - f) * acc[:, cl.J_HIP] + f * acc[:, cl.J_KNEE]
     gravity = np.array([0.0, result.gravity])
-    lower_contacts, femur_contacts = _distal_contacts(run, hip, u_femur, cut)
+    on_lower, on_femur_piece = _distal_forces(run, hip, u_femur, cut)
     lower_mass = run.linkage[L.P_MASS + L.LOWER_LEG]
-    tibia = lower_mass * (acc[:, cl.CM_LOWER_LEG] - gravity) - lower_contacts
-    femur = tibia + piece_mass * (piece_acc - gravity) - femur_contacts
+    tibia = lower_mass * (acc[:, cl.CM_LOWER_LEG] - gravity) - on_lower
+    femur = tibia + piece_mass * (piece_acc - gravity) - on_femur_piece
     return {"femur force": femur, "tibia force": tibia, "femur axes": (u_femur, n_femur),
             "tibia axes": (u_tibia, n_tibia), "femur acceleration": piece_acc,
             "tibia acceleration": acc[:, cl.CM_LOWER_LEG]}

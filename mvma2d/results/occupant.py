@@ -363,65 +363,26 @@ def center_of_mass_moments(result, system: str, every_step: bool = False) -> pd.
 # ---------------------------------------------------------------------------
 
 
-def head_applied_force(run: RunView) -> np.ndarray:
-    """The head applied force of cards 605, 606 (n, 2), inertial components [N]; zero without one.
+def applied_forces_on(run: RunView, body: int) -> np.ndarray:
+    """Sum of every external force applied to ``body`` at each output row (n, 2), inertial [N].
 
-    Re-evaluates the packed tables at the output times (linear, constant
-    beyond the ends, an empty table zero) with the frame rule of
-    ``mvma2d.core.integrate``: head axes i1 = -e(th1), k1 = -n(th1).
+    Read from the applied force record (``histories["applied"]``, rows named by
+    ``Model.applied``), so it holds whatever submodel applied them: contacts, the head
+    force of cards 605, 606, and any other.
     """
-    out = np.zeros((run.n, 2))
-    if run.result.deck.head_force is None:
-        return out
-    f = run.model.forces
-    t = run.result.time[:run.n]
-    for c in range(2):
-        lo, hi = f.head_start[c], f.head_start[c + 1]
-        if hi > lo:
-            out[:, c] = np.interp(t, f.head_time[lo:hi], f.head_value[lo:hi])
-    if f.head[L.HF_FRAME] != 0.0:
-        cos, sin = np.cos(run.q[:, L.TH1]), np.sin(run.q[:, L.TH1])
-        fx, fz = out[:, 0].copy(), out[:, 1].copy()
-        out[:, 0] = -(fx * cos + fz * sin)
-        out[:, 1] = -(-fx * sin + fz * cos)
-    return out
-
-
-def ellipse_sides(contacts):
-    """Each ellipse's side of every interaction: (output column, ellipse, sign, share column).
-
-    An ellipse-line interaction has one side; an ellipse-ellipse interaction
-    two, the second ellipse taking the opposite force and the second share.
-    """
-    n = contacts.pairs.shape[0]
-    for k, (e, _) in enumerate(contacts.pairs):
-        yield k, int(e), 1.0, L.CO_FIRST
-    for j, (e1, e2) in enumerate(contacts.body_pairs):
-        yield n + j, int(e1), 1.0, L.CO_FIRST
-        yield n + j, int(e2), -1.0, L.CO_SECOND
-
-
-def contact_forces_on(run: RunView, body: int) -> np.ndarray:
-    """Sum of the contact forces on ``body`` at each output row (n, 2), inertial [N]."""
-    c = run.model.contacts
-    out = run.result.histories["contacts"][:run.n]
-    bodies = c.ellipses[:, L.CE_BODY].astype(int)
-    force = np.nan_to_num(out[..., [L.CO_FX, L.CO_FZ]])
-    total = np.zeros((run.n, 2))
-    for k, e, sign, _ in ellipse_sides(c):
-        if bodies[e] == body:
-            total += sign * force[:, k]
-    return total
+    rows = run.model.applied.on(body)
+    applied = run.result.histories["applied"][:run.n][:, rows]
+    return np.nan_to_num(applied[..., [L.AP_FX, L.AP_FZ]]).sum(axis=1)
 
 
 def neck_reaction_forces(result, system: str, every_step: bool = False) -> pd.DataFrame:
     """Category 5, Neck Reaction Forces.
 
     The force the neck exerts on the head at the upper neck joint,
-    F = m_head (a_head - g) - F_head - F_contact with g = (0, +g) (z down), a_head the
-    inertial acceleration of the head centre of mass and F_head the head
-    applied force of cards 605, 606 (none when ``deck.head_force`` is None)
-    and F_contact the contact forces on the head's ellipses (category 4):
+    F = m_head (a_head - g) - F_applied with g = (0, +g) (z down), a_head the
+    inertial acceleration of the head centre of mass and F_applied every external
+    force on the head (:func:`applied_forces_on`: its contacts, category 4, and the
+    head applied force of cards 605, 606):
 
     ``x force``, ``z force``: F along the vehicle x and z axes [force];
     ``axial force``: F . i1, ``shear force``: F . k1, along the head axes
@@ -431,8 +392,7 @@ def neck_reaction_forces(result, system: str, every_step: bool = False) -> pd.Da
     run = RunView(result, 5, every_step)
     acc = run.points[2][:, cl.CM_HEAD]
     gravity = np.array([0.0, result.gravity])
-    force = (run.linkage[L.P_MASS + L.HEAD] * (acc - gravity) - head_applied_force(run)
-             - contact_forces_on(run, L.HEAD))
+    force = run.linkage[L.P_MASS + L.HEAD] * (acc - gravity) - applied_forces_on(run, L.HEAD)
     along = frames.components_along_vehicle(run.vehicle, force)
     cos, sin = np.cos(run.q[:, L.TH1]), np.sin(run.q[:, L.TH1])
     axial = -force[:, 0] * cos + force[:, 1] * sin    # i1 = (-cos, sin)

@@ -22,7 +22,8 @@ from mvma2d.results.energy import energy_table
 from mvma2d.results.format import display_system
 from mvma2d.results.registry import BUILDERS
 
-FORMAT_VERSION = 4  # 2: contact outputs (histories["contacts"]); 3: the MU record's body angles; 4: the energy account
+FORMAT_VERSION = 5  # 2: contact outputs (histories["contacts"]); 3: the MU record's body angles; 4: the energy
+#                     account; 5: the applied force record (histories["applied"])
 
 
 @dataclass
@@ -205,6 +206,7 @@ HISTORY_SHAPES = {
     "energy": ((L.N_ENERGY,), "rows"), "elements": ((L.N_ELEMENT,), "rows"),
     "contacts": ((None, L.N_CONTACT_OUT), "rows"),   # None: one per interaction
     "contact_energy": ((None, L.N_CONTACT_ENERGY), "rows"),
+    "applied": ((None, L.N_APPLIED), "rows"),   # None: one per row of the model's AppliedForces
 }
 _META = {"format": int, "completed": bool, "message": str, "wall_time": (int, float), "gravity": (int, float),
          "output_every": int}

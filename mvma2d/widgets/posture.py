@@ -9,7 +9,7 @@ import ipywidgets as w
 from mvma2d.deck import units
 from mvma2d.deck.model import Deck
 from mvma2d.plot.printer_plot import geometry
-from mvma2d.plot.stick import contact_arrows, draw_posture, frame_limits
+from mvma2d.plot.stick import draw_posture, force_arrows, frame_limits
 from mvma2d.positioning.equilibrium import (
     COORDINATES,
     DEFAULT_FREE,
@@ -93,12 +93,12 @@ class PostureEditor(Editor):
         vehicle = run.vehicle_half[0]
         first = run.histories(0)
         geo = geometry(model, first["q"][0], vehicle, model.time.start, metres)
-        arrows = contact_arrows(first["contacts"][0], vehicle, metres, newtons)
+        arrows = force_arrows(first["applied"][0], vehicle, metres, newtons)
         limits = frame_limits(geo.outline_points())
         width = limits[0][1] - limits[0][0]
         scale = 0.15 * width / self.residuals.weight if self.residuals.weight > 0 else 0.0
         draw_posture(ax, geo, arrows=arrows, force_scale=scale, label=self.length_label,
-                     title="time zero: contact forces in red", limits=limits)
+                     title="time zero: applied forces in red", limits=limits)
 
     def _table_html(self) -> str:
         t = self.residuals.table()

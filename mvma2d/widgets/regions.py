@@ -233,9 +233,9 @@ class RegionEditor(Editor):
     def connect(self, canvas) -> None:
         """Hook an interactive canvas's mouse events to :meth:`press`, :meth:`drag`, :meth:`release`
         (the figure is drawn in output length units; the callbacks take the deck's)."""
-        from mvma2d.plot.printer_plot import _length_unit
+        from mvma2d.plot.printer_plot import display_length_unit
 
-        per_input = _length_unit(self.deck)[2]      # display units per input unit
+        per_input = display_length_unit(self.deck)[2]      # display units per input unit
         canvas.mpl_connect("button_press_event", lambda e: e.xdata is not None
                            and self.press(e.xdata / per_input, e.ydata / per_input))
         canvas.mpl_connect("motion_notify_event", lambda e: self._dragging and e.xdata is not None

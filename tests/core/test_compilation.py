@@ -55,6 +55,7 @@ def test_example_1_compiles_each_kernel_once(compiled):
 
 
 def test_the_step_loops_callees_have_no_python_entry_point(compiled):
-    """derivatives and update_path_state take 40 arrays: a Python wrapper for them cost seconds to compile."""
+    """derivatives and update_path_state are called only from the step loop: a Python wrapper for them cost
+    seconds to compile."""
     for name in ("derivatives", "update_path_state"):
         assert compiled[f"mvma2d.core.integrate.{name}"]["python_entry"] is False

@@ -12,12 +12,10 @@ import numpy as np
 import pytest
 
 import mvma2d
-from mvma2d.core import integrate as ci
 from mvma2d.core import layout as L
 from mvma2d.core import linkage as cl
-from mvma2d.core.materials import N_MATERIAL_STATE
 from mvma2d.pack import pack
-from mvma2d.simulate import vehicle_history
+from mvma2d.simulate import KernelRun, vehicle_history
 from tests.conftest import DECKS
 
 
@@ -48,28 +46,14 @@ def conservative_model(gravity=True, dt=1e-4, end=0.2, seed=3):
 
 def integrate(m, qd0):
     tc = m.time
-    f = m.forces
-    n_out = tc.n_steps // tc.output_every + 1
-    y = np.zeros(ci.state_size(0))
-    y[:L.NQ] = m.q0
-    y[L.NQ:2 * L.NQ] = qd0
-    rec_y = np.zeros((n_out, ci.state_size(0)))
-    rec_qdd = np.zeros((n_out, L.NQ))
-    rec_el = np.zeros((n_out, L.N_ELEMENT))
-    mu = np.zeros((tc.n_steps + 1, L.N_MU))
-    status = np.zeros(4, dtype=np.int64)
     c = m.contacts  # free motion: no interactions
     c.pairs = np.zeros((0, 2), dtype=np.int64)
     c.body_pairs = np.zeros((0, 2), dtype=np.int64)
-    vehicle = vehicle_history(m, tc.start + np.arange(2 * tc.n_steps + 1) * (0.5 * tc.step))
-    ci.run(0, tc.n_steps + 1, tc.start, tc.step, tc.output_every, y, m.linkage, f.joints, f.neck, f.shoulder,
-           f.muscles, f.muscle_time, f.muscle_value, f.muscle_start, f.reference, f.head, f.head_time,
-           f.head_value, f.head_start, np.zeros((L.NJ, L.N_JOINT_STATE)), np.zeros(L.N_SHOULDER_STATE),
-           np.zeros((L.N_MUSCLE_SITE, L.N_MUSCLE_STATE)), rec_y, rec_qdd, rec_el, mu, status, vehicle,
-           c.kernel_arrays(), np.zeros((0, L.N_CONTACT_STATE)), np.zeros((0, N_MATERIAL_STATE)),
-           np.zeros((n_out, 0, L.N_CONTACT_OUT)))
-    assert status[0] == L.ST_OK, status
-    return rec_y[:, :L.NQ], rec_y[:, L.NQ:2 * L.NQ], rec_qdd
+    m.qd0 = qd0
+    run = KernelRun(m, vehicle_history(m, tc.start + np.arange(2 * tc.n_steps + 1) * (0.5 * tc.step)))
+    run.advance(0, tc.n_steps + 1)
+    assert run.status[0] == L.ST_OK, run.status
+    return run.rec_y[:, :L.NQ], run.rec_y[:, L.NQ:2 * L.NQ], run.rec_qdd
 
 
 def energy(m, q, qd):

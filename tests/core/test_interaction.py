@@ -100,6 +100,7 @@ class CircleOnFloor:
         self.material_state = np.zeros((2, cm.N_MATERIAL_STATE))
         self.out = np.zeros((1, L.N_CONTACT_OUT))
         self.power = np.zeros(L.N_CONTACT_ENERGY)
+        self.applied = np.zeros((1, L.N_APPLIED))
         self.pos = np.zeros((cl.NP, 2))
         self.jac = np.zeros((cl.NP, 2, L.NQ))
         self.jac[L.UPPER_TORSO, 0, L.X2] = self.jac[L.UPPER_TORSO, 1, L.Z2] = 1.0
@@ -119,7 +120,7 @@ class CircleOnFloor:
         Q = np.zeros(L.NQ)
         ia.add_contact_forces(t, 0, self.vehicle, q, qd, self.pos, self.jac, ellipses, segments, motion, start,
                               pairs, body_pairs, friction, materials, curves, points, controls, self.placed,
-                              self.contact_state, self.material_state, Q, self.out, True, self.power)
+                              self.contact_state, self.material_state, Q, self.out, True, self.power, self.applied, 0)
         return np.array([y[2], y[3], Q[L.X2] / MASS, Q[L.Z2] / MASS + GRAVITY, *self.power])
 
     def step(self, t, y):

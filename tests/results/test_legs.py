@@ -9,7 +9,7 @@ import mvma2d
 from mvma2d.core import layout as L
 from mvma2d.core import linkage as cl
 from mvma2d.results.legs import leg_loads
-from mvma2d.results.occupant import RunView, contact_forces_on, head_applied_force
+from mvma2d.results.occupant import RunView, applied_forces_on
 from tests.conftest import DECKS
 
 
@@ -94,9 +94,8 @@ def test_hip_load_balances_the_rest_of_the_body(example_1):
             cl.CM_LOWER_ARM, cl.J_UPPER_NECK, cl.J_LOWER_NECK]
     gravity = np.array([0.0, r.gravity])
     on_rest = sum(masses[k] * (acc[:, k] - gravity) for k in rest)
-    on_rest = on_rest - head_applied_force(run)
     for body in (L.HEAD, L.UPPER_TORSO, L.MIDDLE_TORSO, L.LOWER_TORSO, L.UPPER_ARM, L.LOWER_ARM):
-        on_rest = on_rest - contact_forces_on(run, body)
+        on_rest = on_rest - applied_forces_on(run, body)
     scale = np.abs(on_leg).max()
     assert scale > 1000.0           # the seat and knee bar load the body: a real test
     np.testing.assert_allclose(on_leg, -on_rest, rtol=0, atol=1e-9 * scale)

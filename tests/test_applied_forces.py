@@ -1,0 +1,134 @@
+"""The applied force record: every external force on the occupant, whatever submodel applied it.
+
+Two submodels write it today: the contacts (Example 1's seat, floor, knee bar, ...) and the head
+applied force of cards 605, 606. The checks are Newton's law for the whole linkage (the record
+must hold every external force, or the momentum balance fails), the head force's row against
+the cards evaluated here by hand, and the tables that read the record (category 5, the
+equilibrium residuals) against sums made here from the contact outputs and that oracle.
+"""
+
+import numpy as np
+import pytest
+
+import mvma2d
+from mvma2d.core import layout as L
+from mvma2d.core import linkage as cl
+from mvma2d.deck.model import HeadForce, Table
+from mvma2d.results.occupant import RunView
+from tests.conftest import DECKS
+
+LBF = 4.4482216152605
+HEAD_FX = Table([0.0, 20.0, 60.0], [0.0, 150.0, 40.0])   # lb
+HEAD_FZ = Table([0.0, 60.0], [-20.0, 80.0])
+
+
+def with_head_force(frame):
+    deck = mvma2d.load_deck(DECKS / "tutorial_example_1.dat")
+    deck.controls.end_time = 60.0
+    deck.head_force = HeadForce(frame=frame, point_x=1.0, point_z=-0.5, fx=HEAD_FX, fz=HEAD_FZ)
+    return deck
+
+
+@pytest.fixture(scope="module")
+def pushed():
+    """Example 1 with contacts and a head force in head axes: two submodels write the record."""
+    return mvma2d.simulate(with_head_force(frame=1))
+
+
+@pytest.fixture(scope="module")
+def example_1():
+    return mvma2d.simulate(mvma2d.load_deck(DECKS / "tutorial_example_1.dat"))
+
+
+def head_force_by_hand(result):
+    """Cards 605, 606 in head axes i1 = -e(th1), k1 = -n(th1), as inertial vectors [N]."""
+    t = result.time * 1e3
+    fx = np.interp(t, HEAD_FX.times, HEAD_FX.values) * LBF
+    fz = np.interp(t, HEAD_FZ.times, HEAD_FZ.values) * LBF
+    th1 = result.histories["q"][:, L.TH1]
+    i1 = np.stack([-np.cos(th1), np.sin(th1)], axis=-1)
+    k1 = np.stack([-np.sin(th1), -np.cos(th1)], axis=-1)
+    return fx[:, None] * i1 + fz[:, None] * k1
+
+
+def momentum_rate(result):
+    """sum m (a - g) over every mass point of the linkage, at output rows (n, 2) [N]."""
+    run = RunView(result, 5, False)
+    _, _, acc = run.points
+    masses = np.zeros(cl.NP)
+    cl.point_masses(run.linkage, masses)
+    gravity = np.array([0.0, result.gravity])
+    return np.einsum("p,npc->nc", masses, acc - gravity)
+
+
+def test_the_record_names_one_row_per_contact_side_and_the_head_force(pushed):
+    applied = pushed.model.applied
+    contacts = pushed.model.contacts
+    assert applied.n == contacts.pairs.shape[0] + 2 * contacts.body_pairs.shape[0] + 1
+    assert applied.source[-1] == "head force" and applied.body[-1] == L.HEAD
+    assert pushed.histories["applied"].shape == (len(pushed.time), applied.n, L.N_APPLIED)
+
+
+def test_the_head_force_row_is_the_cards_at_the_head_point(pushed):
+    row = pushed.histories["applied"][:, -1]
+    expected = head_force_by_hand(pushed)
+    assert np.abs(expected).max() > 100.0      # the force is really there
+    np.testing.assert_allclose(row[:, [L.AP_FX, L.AP_FZ]], expected, rtol=1e-12, atol=1e-9)
+    # the point: head centre of mass + (1, -0.5) in along the head axes
+    run = RunView(pushed, 5, False)
+    th1 = pushed.histories["q"][:, L.TH1]
+    i1 = np.stack([-np.cos(th1), np.sin(th1)], axis=-1)
+    k1 = np.stack([-np.sin(th1), -np.cos(th1)], axis=-1)
+    point = run.points[0][:, cl.CM_HEAD] + 0.0254 * (1.0 * i1 - 0.5 * k1)
+    np.testing.assert_allclose(row[:, [L.AP_X, L.AP_Z]], point, rtol=0, atol=1e-12)
+
+
+@pytest.mark.parametrize("name", ["example_1", "pushed"])
+def test_the_record_holds_every_external_force(name, request):
+    """Newton for the whole linkage: the joints' and ellipse pairs' forces are internal, so
+    sum m (a - g) is the sum of the record's rows at every output time."""
+    result = request.getfixturevalue(name)
+    total = np.nan_to_num(result.histories["applied"][..., [L.AP_FX, L.AP_FZ]]).sum(axis=1)
+    rate = momentum_rate(result)
+    scale = np.abs(rate).max()
+    assert scale > 1000.0                       # the crash loads the occupant: a real test
+    np.testing.assert_allclose(total, rate, rtol=0, atol=1e-9 * scale)
+
+
+def test_the_contact_rows_are_the_contact_outputs(example_1):
+    c = example_1.model.contacts
+    n = c.pairs.shape[0]
+    out = example_1.histories["contacts"]
+    rows = example_1.histories["applied"]
+    np.testing.assert_array_equal(rows[:, :n, [L.AP_X, L.AP_Z, L.AP_FX, L.AP_FZ]],
+                                  out[:, :n, [L.CO_X, L.CO_Z, L.CO_FX, L.CO_FZ]])
+
+
+def test_neck_forces_count_the_head_force(pushed):
+    """Category 5 = m_head (a_head - g) - contact forces on the head's ellipses - the cards' force."""
+    run = RunView(pushed, 5, False)
+    c = pushed.model.contacts
+    head_ellipses = np.flatnonzero(c.ellipses[:, L.CE_BODY] == L.HEAD)
+    on_head = np.zeros((run.n, 2))
+    out = np.nan_to_num(pushed.histories["contacts"])
+    for k, (e, _) in enumerate(c.pairs):
+        if e in head_ellipses:
+            on_head += out[:, k, [L.CO_FX, L.CO_FZ]]
+    acc = run.points[2][:, cl.CM_HEAD]
+    force = (run.linkage[L.P_MASS + L.HEAD] * (acc - np.array([0.0, pushed.gravity])) - on_head
+             - head_force_by_hand(pushed))
+    table = pushed.table(5, units="si")
+    np.testing.assert_allclose(table["resultant force [N]"], np.hypot(force[:, 0], force[:, 1]), rtol=1e-9,
+                               atol=1e-6)
+
+
+def test_the_equilibrium_residuals_count_the_head_force():
+    """The upward force of the posture check is every external force at time zero."""
+    from mvma2d.positioning.equilibrium import TimeZero
+
+    pushed_up = with_head_force(frame=0)
+    pushed_up.head_force.fx = Table([0.0, 1.0], [0.0, 0.0])
+    pushed_up.head_force.fz = Table([0.0, 1.0], [-40.0, -40.0])   # 40 lb upward (z down), inertial
+    plain = TimeZero(mvma2d.load_deck(DECKS / "tutorial_example_1.dat"))()
+    lifted = TimeZero(pushed_up)()
+    assert lifted.upward_force - plain.upward_force == pytest.approx(40.0, abs=1e-9)
