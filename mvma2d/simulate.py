@@ -15,7 +15,7 @@ from mvma2d.core import integrate as ci
 from mvma2d.core import layout as L
 from mvma2d.core import materials as cmat
 from mvma2d.deck import units
-from mvma2d.deck.model import COORDINATE_LABELS, JOINT_NAMES, Deck
+from mvma2d.deck.model import COORDINATE_LABELS, JOINT_LABELS, Deck
 from mvma2d.deck.validate import validate
 from mvma2d.errors import DeckError, DeckIssue, DeckWarning, SimulationError
 from mvma2d.pack import Model, pack, start_penetrations, vehicle_at
@@ -86,7 +86,7 @@ def _warn_widened_friction(deck: Deck, model: Model) -> None:
             continue
         if used[row] > math.radians(res.friction_threshold) * (1 + 1e-12):
             card = 205 + j if row < L.NJ else 215 + j
-            widened.append(f"joint {j + 1} ({JOINT_NAMES[j].replace('_', '-')}, card {card} field 6) "
+            widened.append(f"joint {j + 1} ({JOINT_LABELS[j]}, card {card} field 6) "
                            f"{res.friction_threshold:g} -> {math.degrees(used[row]):.4g} deg/s")
     if widened:
         warnings.warn(DeckWarning(

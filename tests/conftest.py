@@ -22,3 +22,25 @@ def without_contacts(deck):
     deck.controls.ellipse_pair_interpretation = 0
     deck.controls.body_contact = 1
     return deck
+
+
+def head_axes(result):
+    """The head axes at the output times, by hand: i1 = -e(th1) = (-cos th1, sin th1) and
+    k1 = -n(th1) = (-sin th1, -cos th1), each (n, 2)."""
+    import numpy as np
+
+    from mvma2d.core import layout as L
+
+    th1 = result.histories["q"][:, L.TH1]
+    return np.stack([-np.cos(th1), np.sin(th1)], axis=-1), np.stack([-np.sin(th1), -np.cos(th1)], axis=-1)
+
+
+def head_force_in_head_axes(result, fx, fz, force_unit=4.4482216152605):
+    """A head force of cards 605, 606 given along the head axes (tables ``fx``, ``fz`` in
+    ``force_unit`` N, times in ms) as inertial vectors [N] at the output times."""
+    import numpy as np
+
+    t = result.time * 1e3
+    i1, k1 = head_axes(result)
+    return (np.interp(t, fx.times, fx.values)[:, None] * i1 + np.interp(t, fz.times, fz.values)[:, None] * k1) \
+        * force_unit

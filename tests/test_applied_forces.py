@@ -15,9 +15,8 @@ from mvma2d.core import layout as L
 from mvma2d.core import linkage as cl
 from mvma2d.deck.model import HeadForce, Table
 from mvma2d.results.occupant import RunView
-from tests.conftest import DECKS
+from tests.conftest import DECKS, head_axes, head_force_in_head_axes
 
-LBF = 4.4482216152605
 HEAD_FX = Table([0.0, 20.0, 60.0], [0.0, 150.0, 40.0])   # lb
 HEAD_FZ = Table([0.0, 60.0], [-20.0, 80.0])
 
@@ -41,14 +40,8 @@ def example_1():
 
 
 def head_force_by_hand(result):
-    """Cards 605, 606 in head axes i1 = -e(th1), k1 = -n(th1), as inertial vectors [N]."""
-    t = result.time * 1e3
-    fx = np.interp(t, HEAD_FX.times, HEAD_FX.values) * LBF
-    fz = np.interp(t, HEAD_FZ.times, HEAD_FZ.values) * LBF
-    th1 = result.histories["q"][:, L.TH1]
-    i1 = np.stack([-np.cos(th1), np.sin(th1)], axis=-1)
-    k1 = np.stack([-np.sin(th1), -np.cos(th1)], axis=-1)
-    return fx[:, None] * i1 + fz[:, None] * k1
+    """Cards 605, 606 of :func:`with_head_force` as inertial vectors [N]."""
+    return head_force_in_head_axes(result, HEAD_FX, HEAD_FZ)
 
 
 def momentum_rate(result):
@@ -76,9 +69,7 @@ def test_the_head_force_row_is_the_cards_at_the_head_point(pushed):
     np.testing.assert_allclose(row[:, [L.AP_FX, L.AP_FZ]], expected, rtol=1e-12, atol=1e-9)
     # the point: head centre of mass + (1, -0.5) in along the head axes
     run = RunView(pushed, 5, False)
-    th1 = pushed.histories["q"][:, L.TH1]
-    i1 = np.stack([-np.cos(th1), np.sin(th1)], axis=-1)
-    k1 = np.stack([-np.sin(th1), -np.cos(th1)], axis=-1)
+    i1, k1 = head_axes(pushed)
     point = run.points[0][:, cl.CM_HEAD] + 0.0254 * (1.0 * i1 - 0.5 * k1)
     np.testing.assert_allclose(row[:, [L.AP_X, L.AP_Z]], point, rtol=0, atol=1e-12)
 
@@ -132,3 +123,27 @@ def test_the_equilibrium_residuals_count_the_head_force():
     plain = TimeZero(mvma2d.load_deck(DECKS / "tutorial_example_1.dat"))()
     lifted = TimeZero(pushed_up)()
     assert lifted.upward_force - plain.upward_force == pytest.approx(40.0, abs=1e-9)
+
+
+def test_the_head_force_row_does_the_work_the_energy_account_books():
+    """The work slot the kernel integrates (E_HEAD_FORCE_WORK) against the record's own force and
+    point: W = integral of F . (v_p - v_vehicle(p)) dt, with v_p by central differences of the
+    recorded point and the trapezoid rule over 0.1 ms output steps. Both errors are O(dt^2),
+    about 1e-4 of W here; the tolerance is 1e-3 of the largest |W|."""
+    from mvma2d.core import vehicle as cv
+
+    deck = with_head_force(frame=1)
+    deck.controls.integration_step = deck.controls.output_step = 0.1
+    r = mvma2d.simulate(deck)
+    row = r.histories["applied"][:, -1]
+    t, v = r.time, r.vehicle
+    point, force = row[:, [L.AP_X, L.AP_Z]], row[:, [L.AP_FX, L.AP_FZ]]
+    velocity = np.gradient(point, t, axis=0)
+    rel = point - v[:, [cv.X, cv.Z]]
+    frame = v[:, [cv.VX, cv.VZ]] + v[:, [cv.OMEGA]] * np.stack([rel[:, 1], -rel[:, 0]], axis=1)
+    power = np.sum(force * (velocity - frame), axis=1)
+    work = np.concatenate([[0.0], np.cumsum(0.5 * (power[1:] + power[:-1]) * np.diff(t))])
+    booked = r.histories["energy"][:, L.E_HEAD_FORCE_WORK]
+    scale = np.abs(booked).max()
+    assert scale > 1.0   # J: the force does real work
+    np.testing.assert_allclose(work[1:-1], booked[1:-1], rtol=0, atol=1e-3 * scale)

@@ -243,3 +243,29 @@ def test_the_energy_figure_draws_the_account(example_1):
     import matplotlib.pyplot as plt
 
     plt.close(fig)
+
+
+def test_every_energy_slot_of_the_state_reaches_the_account(example_1):
+    """Each of the N_ENERGY slots, and each contact energy, changes the residual, the energy put in or
+    what an element absorbed when it changes: no submodel's energy is integrated and then left out
+    of the account."""
+    import dataclasses
+
+    base = energy_account(example_1)
+
+    def moved(key, index):
+        histories = dict(example_1.histories)
+        histories[key] = histories[key].copy()
+        histories[key][(slice(None), *index)] += 1.0    # J, from the first row on
+        r = dataclasses.replace(example_1, histories=histories)
+        r.keep_model(example_1.model)
+        a = energy_account(r)
+        same = [np.allclose(x, y, rtol=0, atol=1e-6) for x, y in
+                [(a.residual, base.residual), (a.put_in, base.put_in),
+                 *((a.absorbed[name], base.absorbed[name]) for name in base.absorbed)]]
+        return not all(same)
+
+    missed = [k for k in range(L.N_ENERGY) if not moved("energy", (k,))]
+    assert missed == []
+    loaded = int(np.argmax(np.nan_to_num(example_1.histories["contacts"][..., L.CO_NORMAL]).max(axis=0)))
+    assert all(moved("contact_energy", (loaded, c)) for c in range(L.N_CONTACT_ENERGY))

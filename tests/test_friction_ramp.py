@@ -23,7 +23,7 @@ def test_example_1_ramps_are_widened_and_said_once(example_1):
         warnings.simplefilter("always", mvma2d.DeckWarning)
         mvma2d.simulate(example_1)
     said = [str(w.message) for w in caught if "joint friction ramps" in str(w.message)]
-    assert len(said) == 1 and "joint 3 (upper-spine, card 207 field 6) 1 ->" in said[0]
+    assert len(said) == 1 and "joint 3 (upper spine, card 207 field 6) 1 ->" in said[0]
 
 
 def test_widened_ramp_keeps_the_step_stable(example_1):

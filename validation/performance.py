@@ -3,13 +3,17 @@
 Prints best-of-N wall times after compilation, and the first-call cost of the
 kernels with an empty and with a warm numba cache (each in a fresh process),
 for ``simulate`` and for the whole ``mvma2d run`` of Example 1. With
-``--baseline REV`` the cold and warm first calls are measured for that commit
-too (checked out into a temporary git worktree), before and after side by
-side. The machine is shared and has two cores: run it on a quiet machine.
+``--baseline REV`` that commit is checked out into a temporary git worktree
+and measured in the same run: the cost per step of the free linkage and of
+Example 1, alternating between the two trees in fresh processes (the ratio
+now / then is what to read: the machine's speed drifts), and the cold and
+warm first calls. The machine is shared and has two cores: run it on a quiet
+machine.
 """
 
 from __future__ import annotations
 
+import contextlib
 import copy
 import os
 import subprocess
@@ -99,17 +103,62 @@ def cli_run(cache_dir: str) -> float:
         return time.perf_counter() - start
 
 
-def baseline_first_calls(rev: str) -> tuple[float, float]:
-    """Cold and warm first simulate() of commit ``rev``, from a temporary worktree."""
+@contextlib.contextmanager
+def worktree(rev: str):
+    """Commit ``rev`` checked out into a temporary git worktree."""
     with tempfile.TemporaryDirectory() as folder:
         tree = Path(folder) / "tree"
         subprocess.run(["git", "worktree", "add", "--detach", str(tree), rev], cwd=ROOT, check=True,
                        capture_output=True)
         try:
-            with tempfile.TemporaryDirectory() as cache:
-                return first_call(cache, tree), first_call(cache, tree)
+            yield tree
         finally:
             subprocess.run(["git", "worktree", "remove", "--force", str(tree)], cwd=ROOT, check=True)
+
+
+_STEP_COSTS = """
+import copy, runpy, sys, warnings
+warnings.simplefilter("ignore")
+import mvma2d
+perf = runpy.run_path(sys.argv[1])
+deck = mvma2d.load_deck(sys.argv[2])
+for d in (perf["every_element"](deck), deck):
+    d = copy.deepcopy(d)
+    d.controls.integration_step = 0.1
+    mvma2d.simulate(d)   # compile (or load the cache)
+    wall = min(mvma2d.simulate(d).wall_time for _ in range(5))
+    print(wall / round((d.controls.end_time - d.controls.start_time) / 0.1) * 1e6)
+print(mvma2d.__file__)
+"""
+
+
+def step_costs(tree: Path, cache_dir: str) -> tuple[float, float]:
+    """Microseconds per RK4 step at 0.1 ms of the free linkage (every joint element active) and of
+    Example 1, best of five, in a fresh process running the package in ``tree``."""
+    env = dict(os.environ, NUMBA_CACHE_DIR=cache_dir, PYTHONPATH=str(tree))
+    out = subprocess.run([sys.executable, "-c", _STEP_COSTS, __file__, str(EXAMPLE_1)], env=env,
+                         capture_output=True, text=True, check=True, cwd=tree)
+    free, example, package = out.stdout.strip().splitlines()[-3:]
+    if not Path(package).resolve().is_relative_to(tree.resolve()):
+        raise RuntimeError(f"measured {package}, not the package in {tree}")
+    return float(free), float(example)
+
+
+def compare_with(rev: str, rounds: int = 3) -> None:
+    """Per-step costs and first calls now and at ``rev``, measured in this one run."""
+    with worktree(rev) as tree, tempfile.TemporaryDirectory() as now_cache, \
+            tempfile.TemporaryDirectory() as was_cache:
+        now, was = [], []
+        for _ in range(rounds):   # alternate, so that a drift of the machine's speed hits both
+            now.append(step_costs(ROOT, now_cache))
+            was.append(step_costs(tree, was_cache))
+        now, was = np.min(now, axis=0), np.min(was, axis=0)
+        for k, name in enumerate(("free linkage, every joint element", "Example 1 with its contacts")):
+            print(f"  {name}, dt = 0.1 ms: {now[k]:6.2f} us per step now, {was[k]:6.2f} at {rev} "
+                  f"(ratio {now[k] / was[k]:.3f})")
+        with tempfile.TemporaryDirectory() as cache:
+            was_cold, was_warm = first_call(cache, tree), first_call(cache, tree)
+        print(f"  first simulate() at {rev}: empty numba cache {was_cold:6.2f} s, warm cache {was_warm:6.2f} s")
 
 
 def main(baseline: str | None = None):
@@ -155,9 +204,8 @@ def main(baseline: str | None = None):
         warm = first_call(cache)
     print(f"first simulate() in a new process: empty numba cache {cold:6.2f} s, warm cache {warm:6.2f} s")
     if baseline:
-        was_cold, was_warm = baseline_first_calls(baseline)
-        print(f"  the same at {baseline}: empty numba cache {was_cold:6.2f} s, warm cache {was_warm:6.2f} s "
-              f"(now {cold / was_cold:.0%} of it cold)")
+        print(f"against {baseline}, measured now:")
+        compare_with(baseline)
     with tempfile.TemporaryDirectory() as cache:
         cold = cli_run(cache)
         warm = cli_run(cache)
@@ -169,5 +217,5 @@ if __name__ == "__main__":
     import argparse
 
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--baseline", metavar="REV", help="also measure the first calls of this commit")
+    parser.add_argument("--baseline", metavar="REV", help="also measure this commit, in the same run")
     main(parser.parse_args().baseline)

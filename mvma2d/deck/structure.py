@@ -100,7 +100,7 @@ def _specific(deck, found):
     for k, joint in enumerate(deck.joints[2:], start=2):
         if joint.extension is not None:
             found.append((f"joints[{k}].extension", f"only the neck joints (0 and 1) have an extension set; the "
-                          f"{m.JOINT_NAMES[k].replace('_', ' ')} joint has one resistance"))
+                          f"{m.JOINT_LABELS[k]} joint has one resistance"))
     for name, region in deck.regions.items():
         for k, seg in enumerate(region.segments):
             if not seg.motion:

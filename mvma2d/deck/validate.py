@@ -171,7 +171,7 @@ class _Checker:
                 where = ("card", card)
                 ext = card in (215, 216)
                 if not ext and res.upper_stop < res.lower_stop:
-                    self.add(f"joint {j + 1} ({m.JOINT_NAMES[j].replace('_', '-')}): upper stop {res.upper_stop:g} "
+                    self.add(f"joint {j + 1} ({m.JOINT_LABELS[j]}): upper stop {res.upper_stop:g} "
                              f"is below the lower stop {res.lower_stop:g}; the upper stop is the positive-most",
                              where, card, 7)
                 if not 0 <= res.r_ratio <= 1:

@@ -311,7 +311,7 @@ def residuals(deck: Deck, *, vehicle: str = "still") -> Residuals:
     -------
     Residuals
         Link angular accelerations [rad/s^2], upper torso and hip linear
-        accelerations [g], total upward contact force and body weight [force],
+        accelerations [g], total upward external force and body weight [force],
         joint torques [torque], the loaded contacts.
     """
     return TimeZero(deck, vehicle=vehicle)()

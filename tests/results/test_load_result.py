@@ -9,6 +9,7 @@ import pytest
 
 import mvma2d
 from mvma2d.errors import ResultFileError
+from mvma2d.results.result import FORMAT_VERSION
 from tests.conftest import DECKS
 
 
@@ -105,7 +106,7 @@ def test_a_newer_format(saved, tmp_path):
 
 
 @pytest.mark.parametrize("meta, says", [("{not json", "not valid JSON"), ("[1, 2]", "not a JSON object"),
-                                        ('{"format": 4}', "lacks 'completed'")])
+                                        (f'{{"format": {FORMAT_VERSION}}}', "lacks 'completed'")])
 def test_a_damaged_meta_record(saved, tmp_path, meta, says):
     arrays = _arrays(saved)
     arrays["meta"] = np.array(meta)

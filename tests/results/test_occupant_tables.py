@@ -17,7 +17,7 @@ from mvma2d.core import layout as L
 from mvma2d.core import linkage as cl
 from mvma2d.deck.model import HeadForce, Muscle, Table
 from mvma2d.pack import pack
-from tests.conftest import DECKS, without_contacts
+from tests.conftest import DECKS, head_force_in_head_axes, without_contacts
 
 OCCUPANT = (5, 10, 11, 12, 13, 14, 15, 16, 17, 21, 22, 23, 24, 25, 26, 27, 28, 29, 30, 31, 32, 37, 38, 39,
             46, 47, 48, 49, 50)
@@ -199,17 +199,6 @@ def test_head_chest_hip_accelerations_match_the_kernel_record(moving):
         np.testing.assert_allclose(t[f"{name} z acceleration [m/s^2]"], ax * s + az * c, rtol=1e-10, atol=1e-9)
 
 
-def head_force_inertial(result):
-    """Cards 605, 606 of the moving deck, head axes i1 = -e(th1), k1 = -n(th1), as inertial vectors [N]."""
-    t = result.time * 1e3
-    fx = np.interp(t, HEAD_FX.times, HEAD_FX.values) * LBF
-    fz = np.interp(t, HEAD_FZ.times, HEAD_FZ.values) * LBF
-    th1 = result.histories["q"][:, L.TH1]
-    i1 = np.stack([-np.cos(th1), np.sin(th1)], axis=-1)
-    k1 = np.stack([-np.sin(th1), -np.cos(th1)], axis=-1)
-    return fx[:, None] * i1 + fz[:, None] * k1
-
-
 def test_centre_of_mass_forces_add_up_to_gravity_and_the_head_force(moving):
     """Newton for the whole linkage: sum of m a (bodies and neck masses) = total weight + applied force."""
     p = pack(moving.deck).linkage
@@ -217,7 +206,7 @@ def test_centre_of_mass_forces_add_up_to_gravity_and_the_head_force(moving):
     m_upper = p[L.P_NECK_UPPER_FRACTION] * p[L.P_NECK_MASS]
     neck = m_upper * acc[:, cl.J_UPPER_NECK] + (p[L.P_NECK_MASS] - m_upper) * acc[:, cl.J_LOWER_NECK]
     total_mass = p[L.P_MASS:L.P_MASS + 8].sum() + p[L.P_NECK_MASS]
-    rhs = head_force_inertial(moving) + np.array([0.0, total_mass * moving.gravity]) - neck
+    rhs = head_force_in_head_axes(moving, HEAD_FX, HEAD_FZ) + np.array([0.0, total_mass * moving.gravity]) - neck
     pitch = moving.vehicle[:, 6]
     c, s = np.cos(pitch), np.sin(pitch)
     fx = values(moving, 30, "si").sum(axis=1)
