@@ -118,11 +118,11 @@ def inertial_load_power(lp, pos, jac, u, vrow, vehicle):
 
 
 @jit_internal
-def derivatives(t, y, dy, model, kin, vrow, record):
+def derivatives(t, y, dy, model, ws, vrow, record):
     """dy/dt at (t, y); returns (status, detail).
 
-    ``model`` is the run's :class:`Submodels`, ``kin`` its
-    :class:`submodels.Kinematics` scratch, ``kin.vehicle[vrow]`` the vehicle
+    ``model`` is the run's :class:`Submodels`, ``ws`` its
+    :class:`submodels.Workspace` scratch, ``ws.vehicle[vrow]`` the vehicle
     motion at ``t``. ``record`` fills the element outputs, the contact outputs
     and the applied force record.
     """
@@ -139,28 +139,28 @@ def derivatives(t, y, dy, model, kin, vrow, record):
             ratio = r
     if worst >= 0:
         return ST_RUNAWAY, worst  # the coordinate furthest beyond its limit
-    lp, vehicle, Q, h = kin.linkage, kin.vehicle, kin.Q, kin.h
-    cl.kinematics(lp, q, qd, kin.pos, kin.jac, kin.gam)
-    cl.assemble(lp, kin.jac, kin.gam, qd, kin.M, h)
+    lp, vehicle, Q, h = ws.linkage, ws.vehicle, ws.Q, ws.h
+    cl.kinematics(lp, q, qd, ws.pos, ws.jac, ws.gam)
+    cl.assemble(lp, ws.jac, ws.gam, qd, ws.M, h)
     ne = 2 * NQ
-    relative_rates(q, qd, kin.pos, vrow, vehicle, kin.u)
-    dy[ne + E_VEHICLE_WORK] = inertial_load_power(lp, kin.pos, kin.jac, kin.u, vrow, vehicle)
+    relative_rates(q, qd, ws.pos, vrow, vehicle, ws.u)
+    dy[ne + E_VEHICLE_WORK] = inertial_load_power(lp, ws.pos, ws.jac, ws.u, vrow, vehicle)
     Q[:] = 0.0
-    cl.add_gravity(lp, kin.jac, Q)
+    cl.add_gravity(lp, ws.jac, Q)
     gravity = 0.0
     for k in range(NQ):
-        gravity += Q[k] * kin.u[k]
+        gravity += Q[k] * ws.u[k]
     dy[ne + E_GRAVITY_WORK] = gravity
     supplied = max(gravity, 0.0) + max(dy[ne + E_VEHICLE_WORK], 0.0)
-    supplied += sm.add_contacts(model.contacts, t, vrow, q, qd, kin, dy, record)
-    supplied += sm.add_joints(model.joints, t, vrow, q, qd, kin, dy, record)
-    supplied += sm.add_neck(model.neck, t, vrow, q, qd, kin, dy, record)
-    supplied += sm.add_shoulder(model.shoulder, t, vrow, q, qd, kin, dy, record)
-    supplied += sm.add_head_force(model.head_force, t, vrow, q, qd, kin, dy, record)
+    supplied += sm.add_contacts(model.contacts, t, vrow, q, qd, ws, dy, record)
+    supplied += sm.add_joints(model.joints, t, vrow, q, qd, ws, dy, record)
+    supplied += sm.add_neck(model.neck, t, vrow, q, qd, ws, dy, record)
+    supplied += sm.add_shoulder(model.shoulder, t, vrow, q, qd, ws, dy, record)
+    supplied += sm.add_head_force(model.head_force, t, vrow, q, qd, ws, dy, record)
     dy[ne + E_SUPPLIED] = supplied
     for k in range(NQ):
         h[k] = Q[k] - h[k]
-    pivot = cl.solve(kin.M, h, lp[P_MATRIX_BOUND], dy[NQ:2 * NQ], kin.Lf)
+    pivot = cl.solve(ws.M, h, lp[P_MATRIX_BOUND], dy[NQ:2 * NQ], ws.Lf)
     if pivot >= 0:
         return ST_SINGULAR, pivot
     for k in range(NQ):
@@ -171,28 +171,28 @@ def derivatives(t, y, dy, model, kin, vrow, record):
 
 
 @jit_internal
-def update_path_state(t, dt, y, model, kin, vrow):
+def update_path_state(t, dt, y, model, ws, vrow):
     """Once per accepted step, from its end state: every submodel's path state."""
     q = y[:NQ]
     qd = y[NQ:2 * NQ]
-    sm.update_contacts(model.contacts, t, dt, vrow, q, qd, kin)
-    sm.update_joints(model.joints, t, dt, vrow, q, qd, kin)
-    sm.update_neck(model.neck, t, dt, vrow, q, qd, kin)
-    sm.update_shoulder(model.shoulder, t, dt, vrow, q, qd, kin)
-    sm.update_head_force(model.head_force, t, dt, vrow, q, qd, kin)
+    sm.update_contacts(model.contacts, t, dt, vrow, q, qd, ws)
+    sm.update_joints(model.joints, t, dt, vrow, q, qd, ws)
+    sm.update_neck(model.neck, t, dt, vrow, q, qd, ws)
+    sm.update_shoulder(model.shoulder, t, dt, vrow, q, qd, ws)
+    sm.update_head_force(model.head_force, t, dt, vrow, q, qd, ws)
 
 
 @jit
-def _advance(first, last, t0, dt, output_every, y, model, kin, rec_y, rec_qdd, rec_el, rec_contact, rec_applied,
+def _advance(first, last, t0, dt, output_every, y, model, ws, rec_y, rec_qdd, rec_el, rec_contact, rec_applied,
              mu, status, k1, k2, k3, k4, ys):
     """The step loop of :func:`run`, on the scratch arrays it allocated."""
     ny = y.shape[0]
     contact_out = model.contacts.out
-    jac, gam = kin.jac, kin.gam
+    jac, gam = ws.jac, ws.gam
     for s in range(first, last):
         t = t0 + s * dt
         is_output = s % output_every == 0
-        code, detail = derivatives(t, y, k1, model, kin, 2 * s, is_output)
+        code, detail = derivatives(t, y, k1, model, ws, 2 * s, is_output)
         if code != ST_OK:  # step s is not recorded
             status[0], status[1], status[2], status[3] = code, s, detail, 0
             return
@@ -210,14 +210,14 @@ def _advance(first, last, t0, dt, output_every, y, model, kin, rec_y, rec_qdd, r
                 rec_y[row, k] = y[k]
             for k in range(NQ):
                 rec_qdd[row, k] = k1[NQ + k]
-            for k in range(kin.elements.shape[0]):
-                rec_el[row, k] = kin.elements[k]
+            for k in range(ws.elements.shape[0]):
+                rec_el[row, k] = ws.elements[k]
             for k in range(contact_out.shape[0]):
                 for c in range(contact_out.shape[1]):
                     rec_contact[row, k, c] = contact_out[k, c]
-            for k in range(kin.applied.shape[0]):
-                for c in range(kin.applied.shape[1]):
-                    rec_applied[row, k, c] = kin.applied[k, c]
+            for k in range(ws.applied.shape[0]):
+                for c in range(ws.applied.shape[1]):
+                    rec_applied[row, k, c] = ws.applied[k, c]
         status[1] = s
         status[3] = 1
         if s == mu.shape[0] - 1:
@@ -231,7 +231,7 @@ def _advance(first, last, t0, dt, output_every, y, model, kin, rec_y, rec_qdd, r
             for k in range(ny):
                 ys[k] = y[k] + frac * dt * kprev[k]
             # bool(False), not the literal False: one compiled derivatives serves both calls
-            code, detail = derivatives(t + frac * dt, ys, stages[i], model, kin, vrow, bool(False))  # noqa: UP018
+            code, detail = derivatives(t + frac * dt, ys, stages[i], model, ws, vrow, bool(False))  # noqa: UP018
             if code != ST_OK:
                 status[0], status[1], status[2] = code, s, detail
                 return
@@ -246,13 +246,13 @@ def _advance(first, last, t0, dt, output_every, y, model, kin, rec_y, rec_qdd, r
             return
         for k in range(ny):
             y[k] = ys[k]
-        update_path_state(t + dt, dt, y, model, kin, 2 * (s + 1))
+        update_path_state(t + dt, dt, y, model, ws, 2 * (s + 1))
     status[0] = ST_OK
 
 
-def kinematics_scratch(linkage, vehicle, n_elements, n_applied):
-    """A :class:`submodels.Kinematics` of fresh scratch arrays."""
-    return sm.Kinematics(
+def workspace(linkage, vehicle, n_elements, n_applied):
+    """A :class:`submodels.Workspace` of fresh scratch arrays."""
+    return sm.Workspace(
         linkage=linkage, vehicle=vehicle, pos=np.empty((cl.NP, 2)), jac=np.zeros((cl.NP, 2, NQ)),
         gam=np.empty((cl.NP, 2)), psi=np.empty(NJ), psid=np.empty(NJ), u=np.empty(NQ), rp=np.empty(2),
         Jp=np.empty((2, NQ)), gp=np.empty(2), Q=np.empty(NQ), M=np.empty((NQ, NQ)), Lf=np.empty((NQ, NQ + 1)),
@@ -280,7 +280,7 @@ def run(first, last, t0, dt, output_every, y, model, linkage, vehicle, rec_y, re
     compiled step loop, so the whole program is compiled (and cached) once, for
     the loop, rather than a second time for an allocating wrapper around it.
     """
-    kin = kinematics_scratch(linkage, vehicle, rec_el.shape[1], rec_applied.shape[1])
+    ws = workspace(linkage, vehicle, rec_el.shape[1], rec_applied.shape[1])
     k1, k2, k3, k4, ys = (np.empty(y.shape[0]) for _ in range(5))
-    _advance(first, last, t0, dt, output_every, y, model, kin, rec_y, rec_qdd, rec_el, rec_contact, rec_applied,
+    _advance(first, last, t0, dt, output_every, y, model, ws, rec_y, rec_qdd, rec_el, rec_contact, rec_applied,
              mu, status, k1, k2, k3, k4, ys)

@@ -4,14 +4,14 @@ Every force element the right-hand side sums is a *submodel*: a NamedTuple of
 its packed arrays (parameters, tables, path state, scratch, and the offsets
 the packer gave it in the state vector and the records) with two kernels::
 
-    add_<name>(sub, t, vrow, q, qd, kin, dy, record) -> supplied power [W]
-    update_<name>(sub, t, dt, vrow, q, qd, kin)
+    add_<name>(sub, t, vrow, q, qd, ws, dy, record) -> supplied power [W]
+    update_<name>(sub, t, dt, vrow, q, qd, ws)
 
-``add_`` adds the submodel's generalized forces to ``kin.Q`` for the state
-``(q, qd)`` at time ``t`` (vehicle row ``vrow`` of ``kin.vehicle``), writes
+``add_`` adds the submodel's generalized forces to ``ws.Q`` for the state
+``(q, qd)`` at time ``t`` (vehicle row ``vrow`` of ``ws.vehicle``), writes
 the rates of its energy slots into ``dy``, and, when ``record``, its element
-outputs into ``kin.elements`` and every force it applies to a body into its
-rows of ``kin.applied`` (``AP_*``: inertial point and force). It returns the
+outputs into ``ws.elements`` and every force it applies to a body into its
+rows of ``ws.applied`` (``AP_*``: inertial point and force). It returns the
 positive part of its work on the occupant relative to the vehicle (what an
 outside source supplied; zero for passive elements). ``update_`` advances the
 submodel's path state once per accepted step, from the step's end state.
@@ -19,7 +19,7 @@ submodel's path state once per accepted step, from the step's end state.
 generalized forces are summed in the same order at every evaluation.
 
 A submodel with nothing to do (no head force, no contacts) returns at once.
-``Kinematics`` is the shared scratch of one evaluation: linkage points and
+``Workspace`` is the shared scratch of one evaluation: linkage points and
 their Jacobians (:func:`linkage.kinematics`), relative joint angles, rates
 relative to the vehicle, the generalized forces and the two output records.
 """
@@ -76,7 +76,7 @@ _TINY = 1.0e-9  # m: shoulder excursion below which its direction is undefined
 _ENERGY = 2 * NQ  # the energy slots follow q and qd in the state
 
 
-class Kinematics(NamedTuple):
+class Workspace(NamedTuple):
     """Scratch shared by the submodels at one evaluation (SI)."""
 
     linkage: np.ndarray    # (N_LINKAGE,) linkage parameters
@@ -183,10 +183,10 @@ def activity(m, site, t):
 
 
 @jit
-def add_joints(sub, t, vrow, q, qd, kin, dy, record):
+def add_joints(sub, t, vrow, q, qd, ws, dy, record):
     """Joint resistance torques and the joint muscles."""
     m = sub.muscles
-    psi, psid, comp, Q = kin.psi, kin.psid, sub.comp, kin.Q
+    psi, psid, comp, Q = ws.psi, ws.psid, sub.comp, ws.Q
     cl.relative_angles(q, qd, psi, psid)
     for j in range(NJ):
         if j < 2:
@@ -204,18 +204,18 @@ def add_joints(sub, t, vrow, q, qd, kin, dy, record):
         dy[_ENERGY + E_MUSCLE_WORK + j] = tm * psid[j]
         if record:
             for c in range(N_JOINT_TORQUE):
-                kin.elements[EL_JOINT + N_JOINT_COMPONENTS * j + c] = comp[j, c]
-            kin.elements[EL_JOINT + N_JOINT_COMPONENTS * j + JC_MUSCLE] = tm
-            kin.elements[EL_MUSCLE_TENSION + j] = tm
-            kin.elements[EL_STOP_ENERGY + j] = jt.joint_stop_absorbed_energy(sub.rows[j], sub.state[j])
+                ws.elements[EL_JOINT + N_JOINT_COMPONENTS * j + c] = comp[j, c]
+            ws.elements[EL_JOINT + N_JOINT_COMPONENTS * j + JC_MUSCLE] = tm
+            ws.elements[EL_MUSCLE_TENSION + j] = tm
+            ws.elements[EL_STOP_ENERGY + j] = jt.joint_stop_absorbed_energy(sub.rows[j], sub.state[j])
     return 0.0
 
 
 @jit
-def update_joints(sub, t, dt, vrow, q, qd, kin):
+def update_joints(sub, t, dt, vrow, q, qd, ws):
     """Stop maxima and the joint muscles' dampers."""
     m = sub.muscles
-    psi, psid = kin.psi, kin.psid
+    psi, psid = ws.psi, ws.psid
     cl.relative_angles(q, qd, psi, psid)
     for j in range(NJ):
         if j < 2:
@@ -226,29 +226,29 @@ def update_joints(sub, t, dt, vrow, q, qd, kin):
 
 
 @jit
-def add_neck(sub, t, vrow, q, qd, kin, dy, record):
+def add_neck(sub, t, vrow, q, qd, ws, dy, record):
     """Spring and damper along the neck link, and its muscle."""
     m = sub.muscles
     d = q[LN] - m.reference[MS_NECK_AXIAL]
     spring, damper = jt.neck_axial_force(sub.rows[0], sub.rows[1], d, qd[LN])
     act = activity(m, MS_NECK_AXIAL, t)
     tm = jt.muscle_tension(m.params[MS_NECK_AXIAL], act, d, m.state[MS_NECK_AXIAL])
-    kin.Q[LN] += spring + damper + tm
+    ws.Q[LN] += spring + damper + tm
     dy[_ENERGY + E_NECK_DAMPER] = jt.absorbed_power(damper, qd[LN])
     dy[_ENERGY + E_MUSCLE + MS_NECK_AXIAL] = jt.muscle_power(m.params[MS_NECK_AXIAL], act, d,
                                                               m.state[MS_NECK_AXIAL])
     dy[_ENERGY + E_NECK_WORK] = (spring + damper) * qd[LN]
     dy[_ENERGY + E_MUSCLE_WORK + MS_NECK_AXIAL] = tm * qd[LN]
     if record:
-        kin.elements[EL_NECK_SPRING] = spring
-        kin.elements[EL_NECK_DAMPER] = damper
-        kin.elements[EL_NECK_MUSCLE] = tm
-        kin.elements[EL_MUSCLE_TENSION + MS_NECK_AXIAL] = tm
+        ws.elements[EL_NECK_SPRING] = spring
+        ws.elements[EL_NECK_DAMPER] = damper
+        ws.elements[EL_NECK_MUSCLE] = tm
+        ws.elements[EL_MUSCLE_TENSION + MS_NECK_AXIAL] = tm
     return 0.0
 
 
 @jit
-def update_neck(sub, t, dt, vrow, q, qd, kin):
+def update_neck(sub, t, dt, vrow, q, qd, ws):
     """The neck muscle's damper."""
     m = sub.muscles
     jt.muscle_update(m.params[MS_NECK_AXIAL], activity(m, MS_NECK_AXIAL, t), q[LN] - m.reference[MS_NECK_AXIAL],
@@ -256,10 +256,10 @@ def update_neck(sub, t, dt, vrow, q, qd, kin):
 
 
 @jit
-def add_shoulder(sub, t, vrow, q, qd, kin, dy, record):
+def add_shoulder(sub, t, vrow, q, qd, ws, dy, record):
     """Shoulder springs and damper, the excursion muscle along s and the link muscle about theta_s."""
     m = sub.muscles
-    Q = kin.Q
+    Q = ws.Q
     xs, zs = q[XS], q[ZS]
     fxs, fzs, fxv, fzv = jt.shoulder_force(sub.params, xs, zs, qd[XS], qd[ZS], sub.state)
     Q[XS] += fxs + fxv
@@ -299,7 +299,7 @@ def add_shoulder(sub, t, vrow, q, qd, kin, dy, record):
     dy[_ENERGY + E_MUSCLE_WORK + MS_SHOULDER_EXCURSION] = we
     dy[_ENERGY + E_MUSCLE_WORK + MS_SHOULDER_LINK] = wl
     if record:
-        e = kin.elements
+        e = ws.elements
         e[EL_SHOULDER] = fxs
         e[EL_SHOULDER + 1] = fzs
         e[EL_SHOULDER + 2] = fxv
@@ -312,7 +312,7 @@ def add_shoulder(sub, t, vrow, q, qd, kin, dy, record):
 
 
 @jit
-def update_shoulder(sub, t, dt, vrow, q, qd, kin):
+def update_shoulder(sub, t, dt, vrow, q, qd, ws):
     """The largest excess beyond the sinus circle and the two muscles' dampers."""
     m = sub.muscles
     jt.shoulder_update(sub.params, q[XS], q[ZS], sub.state)
@@ -325,54 +325,54 @@ def update_shoulder(sub, t, dt, vrow, q, qd, kin):
 
 
 @jit
-def add_head_force(sub, t, vrow, q, qd, kin, dy, record):
+def add_head_force(sub, t, vrow, q, qd, ws, dy, record):
     """The head applied force at its point on the head, in inertial or head axes."""
     dy[_ENERGY + E_HEAD_FORCE_WORK] = 0.0
     if sub.params[HF_ON] == 0.0:
         return 0.0
     fx = table_value(sub.time, sub.value, sub.start, 0, t)
     fz = table_value(sub.time, sub.value, sub.start, 1, t)
-    rp, Jp = kin.rp, kin.Jp
+    rp, Jp = ws.rp, ws.Jp
     # int(HEAD), not the literal: Python's calls of point and this one share one compiled point
-    cl.point(cl.CM_HEAD, int(HEAD), sub.params[HF_POINT_X], sub.params[HF_POINT_Z], q, qd, kin.pos, kin.jac,
-             kin.gam, rp, Jp, kin.gp)
+    cl.point(cl.CM_HEAD, int(HEAD), sub.params[HF_POINT_X], sub.params[HF_POINT_Z], q, qd, ws.pos, ws.jac,
+             ws.gam, rp, Jp, ws.gp)
     if sub.params[HF_FRAME] != 0.0:  # head axes i1 = -e(th1), k1 = -n(th1)
         c = math.cos(q[TH1])
         s = math.sin(q[TH1])
         fx, fz = -(fx * c + fz * s), -(-fx * s + fz * c)
-    cl.add_point_force(Jp, fx, fz, kin.Q)
+    cl.add_point_force(Jp, fx, fz, ws.Q)
     work = 0.0
     for k in range(NQ):
-        work += (Jp[0, k] * fx + Jp[1, k] * fz) * kin.u[k]
+        work += (Jp[0, k] * fx + Jp[1, k] * fz) * ws.u[k]
     dy[_ENERGY + E_HEAD_FORCE_WORK] = work
     if record:
-        ia.record_applied(kin.applied, sub.applied_row, rp[0], rp[1], fx, fz)
+        ia.record_applied(ws.applied, sub.applied_row, rp[0], rp[1], fx, fz)
     return max(work, 0.0)
 
 
 @jit
-def update_head_force(sub, t, dt, vrow, q, qd, kin):
+def update_head_force(sub, t, dt, vrow, q, qd, ws):
     """A prescribed force has no path state."""
 
 
 @jit
-def add_contacts(sub, t, vrow, q, qd, kin, dy, record):
+def add_contacts(sub, t, vrow, q, qd, ws, dy, record):
     """Every contact force (:func:`interaction.add_contact_forces`)."""
     if sub.pairs.shape[0] + sub.body_pairs.shape[0] == 0:
         return 0.0
     return ia.add_contact_forces(
-        t, vrow, kin.vehicle, q, qd, kin.pos, kin.jac, sub.ellipses, sub.segments, sub.motion, sub.motion_start,
+        t, vrow, ws.vehicle, q, qd, ws.pos, ws.jac, sub.ellipses, sub.segments, sub.motion, sub.motion_start,
         sub.pairs, sub.body_pairs, sub.friction, sub.materials, sub.curves, sub.points, sub.controls, sub.placed,
-        sub.state, sub.material_state, kin.Q, sub.out, record, dy[sub.energy_start:], kin.applied,
+        sub.state, sub.material_state, ws.Q, sub.out, record, dy[sub.energy_start:], ws.applied,
         sub.applied_start)
 
 
 @jit
-def update_contacts(sub, t, dt, vrow, q, qd, kin):
+def update_contacts(sub, t, dt, vrow, q, qd, ws):
     """Penetration episodes, material histories and splits (:func:`interaction.update_contacts`)."""
     if sub.pairs.shape[0] + sub.body_pairs.shape[0] == 0:
         return
-    cl.kinematics(kin.linkage, q, qd, kin.pos, kin.jac, kin.gam)
-    ia.update_contacts(t, vrow, kin.vehicle, q, qd, kin.pos, kin.jac, sub.ellipses, sub.segments, sub.motion,
+    cl.kinematics(ws.linkage, q, qd, ws.pos, ws.jac, ws.gam)
+    ia.update_contacts(t, vrow, ws.vehicle, q, qd, ws.pos, ws.jac, sub.ellipses, sub.segments, sub.motion,
                        sub.motion_start, sub.pairs, sub.body_pairs, sub.materials, sub.curves, sub.points,
                        sub.controls, sub.placed, sub.state, sub.material_state)
