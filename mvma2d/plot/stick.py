@@ -60,8 +60,10 @@ def draw_posture(ax, geo: Geometry, *, arrows=(), force_scale: float = 0.0, labe
         ax.plot(*ends.T, "-", color="tab:brown", lw=2)
     if force_scale > 0:
         for point, force in arrows:
-            ax.annotate("", xy=point + force * force_scale, xytext=point,
-                        arrowprops={"arrowstyle": "->", "color": "tab:red", "lw": 1.5})
+            # drawn, cut at the frame, even when its tip leaves the axes (matplotlib would hide it)
+            arrow = ax.annotate("", xy=point + force * force_scale, xytext=point, annotation_clip=False,
+                                arrowprops={"arrowstyle": "->", "color": "tab:red", "lw": 1.5})
+            arrow.arrow_patch.set_clip_box(ax.bbox)
     ax.set_aspect("equal")
     if limits is not None:
         ax.set_xlim(*limits[0])
