@@ -23,6 +23,12 @@ jit_allocating = numba.njit(**_OPTIONS, cache=True)
 #: whose wrapper unboxing 40 arrays took seconds to compile.
 jit_internal = numba.njit(**_OPTIONS, cache=True, _nrt=False, no_cpython_wrapper=True)
 
+#: Decorator for the submodels' add_/update_ kernels (:mod:`mvma2d.core.submodels`), which take
+#: NamedTuples of a dozen arrays: inlined into the right-hand side by numba, since a call passes
+#: every array's pointer, shape and strides by value (called, they made the free linkage's step
+#: 15 % slower than the hand-written right-hand side they replaced; inlined, it is as fast).
+jit_inline = numba.njit(**_OPTIONS, cache=True, _nrt=False, no_cpython_wrapper=True, inline="always")
+
 #: Decorator for small helpers that only kernels call (never Python). A helper
 #: is compiled into its callers once for its argument types, with no Python
 #: entry point and no cache file of its own. A jitted callee instead compiles a

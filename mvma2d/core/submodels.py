@@ -32,7 +32,7 @@ import numpy as np
 from mvma2d.core import interaction as ia
 from mvma2d.core import joints as jt
 from mvma2d.core import linkage as cl
-from mvma2d.core._jit import jit
+from mvma2d.core._jit import helper, jit_inline
 from mvma2d.core.layout import (
     E_FRICTION,
     E_HEAD_FORCE_WORK,
@@ -165,8 +165,8 @@ class Contacts(NamedTuple):
     applied_start: int       # first of its rows of the applied force record
 
 
-@jit
-def table_value(time, value, start, k, t):
+@helper
+def packed_table_value(time, value, start, k, t):
     """Table ``k`` of tables packed end to end (rows ``start[k]:start[k + 1]``) at ``t``: piecewise
     linear, constant beyond its ends, zero when empty."""
     lo = start[k]
@@ -176,13 +176,13 @@ def table_value(time, value, start, k, t):
     return jt.muscle_activity(time[lo:hi], value[lo:hi], t)
 
 
-@jit
+@helper
 def activity(m, site, t):
     """Muscle activity M(t) of ``site``."""
-    return table_value(m.time, m.value, m.start, site, t)
+    return packed_table_value(m.time, m.value, m.start, site, t)
 
 
-@jit
+@jit_inline
 def add_joints(sub, t, vrow, q, qd, ws, dy, record):
     """Joint resistance torques and the joint muscles."""
     m = sub.muscles
@@ -211,7 +211,7 @@ def add_joints(sub, t, vrow, q, qd, ws, dy, record):
     return 0.0
 
 
-@jit
+@jit_inline
 def update_joints(sub, t, dt, vrow, q, qd, ws):
     """Stop maxima and the joint muscles' dampers."""
     m = sub.muscles
@@ -225,7 +225,7 @@ def update_joints(sub, t, dt, vrow, q, qd, ws):
         jt.muscle_update(m.params[j], activity(m, j, t), psi[j] - m.reference[j], dt, m.state[j])
 
 
-@jit
+@jit_inline
 def add_neck(sub, t, vrow, q, qd, ws, dy, record):
     """Spring and damper along the neck link, and its muscle."""
     m = sub.muscles
@@ -247,7 +247,7 @@ def add_neck(sub, t, vrow, q, qd, ws, dy, record):
     return 0.0
 
 
-@jit
+@jit_inline
 def update_neck(sub, t, dt, vrow, q, qd, ws):
     """The neck muscle's damper."""
     m = sub.muscles
@@ -255,7 +255,7 @@ def update_neck(sub, t, dt, vrow, q, qd, ws):
                      dt, m.state[MS_NECK_AXIAL])
 
 
-@jit
+@jit_inline
 def add_shoulder(sub, t, vrow, q, qd, ws, dy, record):
     """Shoulder springs and damper, the excursion muscle along s and the link muscle about theta_s."""
     m = sub.muscles
@@ -311,7 +311,7 @@ def add_shoulder(sub, t, vrow, q, qd, ws, dy, record):
     return 0.0
 
 
-@jit
+@jit_inline
 def update_shoulder(sub, t, dt, vrow, q, qd, ws):
     """The largest excess beyond the sinus circle and the two muscles' dampers."""
     m = sub.muscles
@@ -324,14 +324,14 @@ def update_shoulder(sub, t, dt, vrow, q, qd, ws):
                          math.atan2(q[ZS], q[XS]) - m.reference[MS_SHOULDER_LINK], dt, m.state[MS_SHOULDER_LINK])
 
 
-@jit
+@jit_inline
 def add_head_force(sub, t, vrow, q, qd, ws, dy, record):
     """The head applied force at its point on the head, in inertial or head axes."""
     dy[_ENERGY + E_HEAD_FORCE_WORK] = 0.0
     if sub.params[HF_ON] == 0.0:
         return 0.0
-    fx = table_value(sub.time, sub.value, sub.start, 0, t)
-    fz = table_value(sub.time, sub.value, sub.start, 1, t)
+    fx = packed_table_value(sub.time, sub.value, sub.start, 0, t)
+    fz = packed_table_value(sub.time, sub.value, sub.start, 1, t)
     rp, Jp = ws.rp, ws.Jp
     # int(HEAD), not the literal: Python's calls of point and this one share one compiled point
     cl.point(cl.CM_HEAD, int(HEAD), sub.params[HF_POINT_X], sub.params[HF_POINT_Z], q, qd, ws.pos, ws.jac,
@@ -350,12 +350,12 @@ def add_head_force(sub, t, vrow, q, qd, ws, dy, record):
     return max(work, 0.0)
 
 
-@jit
+@jit_inline
 def update_head_force(sub, t, dt, vrow, q, qd, ws):
     """A prescribed force has no path state."""
 
 
-@jit
+@jit_inline
 def add_contacts(sub, t, vrow, q, qd, ws, dy, record):
     """Every contact force (:func:`interaction.add_contact_forces`)."""
     if sub.pairs.shape[0] + sub.body_pairs.shape[0] == 0:
@@ -367,7 +367,7 @@ def add_contacts(sub, t, vrow, q, qd, ws, dy, record):
         sub.applied_start)
 
 
-@jit
+@jit_inline
 def update_contacts(sub, t, dt, vrow, q, qd, ws):
     """Penetration episodes, material histories and splits (:func:`interaction.update_contacts`)."""
     if sub.pairs.shape[0] + sub.body_pairs.shape[0] == 0:
