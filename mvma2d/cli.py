@@ -86,22 +86,24 @@ FIXED_NAMES = ("energy_account.csv", "energy_account.png", "stick_figures.png", 
 
 def output_names(result, gif: bool) -> list[str]:
     """The files a run writes for this result."""
-    return _names(result.categories, gif)
+    return _names(result.categories, gif, bool(result.model.belts.active) and 4 in result.categories)
 
 
 def possible_names(gif: bool) -> list[str]:
     """Every file a run may write, whatever its categories: what the folder is checked for before a run."""
     from mvma2d.results import categories
 
-    return _names(categories.TITLES, gif)
+    return _names(categories.TITLES, gif, True)
 
 
-def _names(available, gif: bool) -> list[str]:
+def _names(available, gif: bool, belts: bool) -> list[str]:
+    from mvma2d.plot.belts import FIGURE_NAME
     from mvma2d.results import categories
+    from mvma2d.results.belts import CSV_NAME
 
     drawn = [n for n in FIGURE_CATEGORIES if n in available]
-    return ([f"{categories.slug(n)}.csv" for n in available] + [f"{categories.slug(n)}.png" for n in drawn]
-            + list(FIXED_NAMES) + ["animation.gif"] * gif)
+    return ([f"{categories.slug(n)}.csv" for n in available] + [CSV_NAME, FIGURE_NAME] * belts
+            + [f"{categories.slug(n)}.png" for n in drawn] + list(FIXED_NAMES) + ["animation.gif"] * gif)
 
 
 def write_outputs(result, out: Path, force: bool, source, gif: bool = False) -> int:
@@ -131,6 +133,10 @@ def _write_files(result, folder: Path, source, gif: bool) -> None:
         if n in result.categories:
             fig = plot_category(result, n, every_step=n in STEP_CATEGORIES)
             fig.savefig(folder / f"{categories.slug(n)}.png", dpi=120)
+    if result.model.belts.active and 4 in result.categories:
+        from mvma2d.plot.belts import FIGURE_NAME, plot_belts
+
+        plot_belts(result).savefig(folder / FIGURE_NAME, dpi=100)
     from mvma2d.plot.stick import frame_sequence
 
     times = result.time[np.linspace(0, len(result.time) - 1, 5).round().astype(int)] * 1e3
@@ -204,6 +210,16 @@ def cmd_report(args) -> int:
     return write_outputs(result, out, args.force, source, args.gif)
 
 
+def belt_peaks(result) -> str:
+    """Each simulated belt's peak tension in the deck's units, for the summary."""
+    from mvma2d.results.belts import peak_tensions
+    from mvma2d.results.format import display_system, unit
+
+    factor, label = unit("force", display_system(result.deck, None), result.gravity)
+    return "; ".join(f"{name} {tension / factor:.0f} {label} at {time * 1e3:g}" if tension > 0 else f"{name} none"
+                     for name, (tension, time) in peak_tensions(result).items())
+
+
 def summary(result, deck_path) -> str:
     from mvma2d.results import categories
     from mvma2d.results.result import title_lines
@@ -219,9 +235,14 @@ def summary(result, deck_path) -> str:
 
         lines.append(energy_account(result).describe(*reversed(unit(
             "energy", display_system(result.deck, None), result.gravity))))
-    if result.deck.three_belt or result.deck.advanced_belt or result.deck.airbag:
-        lines.append("note: this version of mvma2d does not yet compute belts or the airbag; the occupant "
-                     "moves under gravity, its joints and its contacts only")
+    c = result.deck.controls
+    missing = [what for what, on in (("the advanced belt system", c.belt_system == 3), ("the airbag", c.airbag),
+                                     ("the steering column", c.steering_column)) if on]
+    if missing:
+        lines.append(f"note: this version of mvma2d does not yet simulate {' or '.join(missing)}; the run had none")
+    peaks = belt_peaks(result)
+    if peaks:
+        lines.append(f"belts (peak tension, at ms): {peaks}")
     if 4 in result.categories:
         t = result.table(4)
         force = [c for c in t.columns if c.startswith("normal force")]

@@ -11,6 +11,7 @@ printer plots of ``mvma2d.plot.printer_plot``.
 from __future__ import annotations
 
 from mvma2d.deck.model import DEFAULT_CATEGORY_ORDER
+from mvma2d.pack import BELT_NAMES
 from mvma2d.results import categories
 from mvma2d.results.result import Result, title_lines
 
@@ -39,8 +40,19 @@ def category_text(result: Result, category: int, *, units: str | None = None) ->
         body = "\n".join(f"{q:<{width}}  {f'{v} {u}'.strip():<24}  {m}".rstrip()
                          for q, m, v, u in table[["quantity", "meaning", "value", "unit"]].itertuples(index=False))
     else:
-        body = table.to_string(index=False, line_width=LINE_WIDTH, float_format=lambda x: f"{x:.6g}")
+        body = _text(table)
+    if category == 4:  # then a page per belt, as Figure 13-33
+        from mvma2d.results.belts import page_heading
+
+        belts = result.belts(units=units)
+        for b in result.model.belts.active:
+            page = belts[belts["belt"] == BELT_NAMES[b]].drop(columns=["belt", "webbing"])
+            body += "\n" + page_heading(result, b) + "\n\n" + _text(page) + "\n"
     return heading + "\n\n" + body + "\n"
+
+
+def _text(table) -> str:
+    return table.to_string(index=False, line_width=LINE_WIDTH, float_format=lambda x: f"{x:.6g}")
 
 
 def printout(result: Result, *, units: str | None = None) -> str:

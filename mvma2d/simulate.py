@@ -18,7 +18,7 @@ from mvma2d.deck import units
 from mvma2d.deck.model import COORDINATE_LABELS, JOINT_LABELS, Deck
 from mvma2d.deck.validate import validate
 from mvma2d.errors import DeckError, DeckIssue, DeckWarning, SimulationError
-from mvma2d.pack import Model, pack, start_penetrations, vehicle_at
+from mvma2d.pack import Model, belt_issues, pack, start_penetrations, vehicle_at
 from mvma2d.results.energy import RESIDUAL_LIMIT, EnergyAccount, energy_account
 from mvma2d.results.result import Result
 
@@ -244,14 +244,18 @@ def simulate(deck: Deck, *, progress: Callable[[float], None] | None = None) -> 
     Notes
     -----
     This version integrates the occupant linkage with its joints, neck,
-    shoulder, muscles, gravity, the head applied force and its contacts with
-    the vehicle interior and between its ellipses; belts and the airbag
-    follow in later versions.
+    shoulder, muscles, gravity, the head applied force, its contacts with
+    the vehicle interior and between its ellipses, and the three-belt system;
+    the advanced belt system, the airbag and the steering column follow in
+    later versions.
     """
     errors = [i for i in validate(deck) if i.severity == "error"]
     if errors:
         raise DeckError(errors)
     model = pack(deck)
+    errors = belt_issues(deck, model.belts)
+    if errors:
+        raise DeckError(errors)
     tc = model.time
     _warn_widened_friction(deck, model)
     times = step_times(model)
@@ -260,7 +264,8 @@ def simulate(deck: Deck, *, progress: Callable[[float], None] | None = None) -> 
     vehicle = vehicle_half[::2]
     contacts = model.contacts
     c = deck.controls
-    missing = [what for what, on in (("belts (card 102 field 1)", c.belt_system), ("the airbag (field 2)", c.airbag),
+    missing = [what for what, on in (("the advanced belt system (card 102 field 1 = 3)", c.belt_system == 3),
+                                     ("the airbag (field 2)", c.airbag),
                                      ("the steering column (field 3)", c.steering_column)) if on]
     if missing:
         warnings.warn("this version of mvma2d does not simulate " + ", ".join(missing) + ": the occupant moves "

@@ -1,7 +1,7 @@
 """The applied force record: every external force on the occupant, whatever submodel applied it.
 
-Two submodels write it today: the contacts (Example 1's seat, floor, knee bar, ...) and the head
-applied force of cards 605, 606. The checks are Newton's law for the whole linkage (the record
+Three submodels write it today: the contacts (Example 1's seat, floor, knee bar, ...), the head
+applied force of cards 605, 606, and the belts (Example 2). The checks are Newton's law for the whole linkage (the record
 must hold every external force, or the momentum balance fails), the head force's row against
 the cards evaluated here by hand, and the tables that read the record (category 5, the
 equilibrium residuals) against sums made here from the contact outputs and that oracle.
@@ -74,7 +74,36 @@ def test_the_head_force_row_is_the_cards_at_the_head_point(pushed):
     np.testing.assert_allclose(row[:, [L.AP_X, L.AP_Z]], point, rtol=0, atol=1e-12)
 
 
-@pytest.mark.parametrize("name", ["example_1", "pushed"])
+@pytest.fixture(scope="module")
+def belted():
+    """Example 2: the three belts write the record too."""
+    return mvma2d.simulate(mvma2d.load_deck(DECKS / "tutorial_example_2.dat"))
+
+
+def test_the_belt_rows_are_the_belt_forces_at_their_routes(belted):
+    from mvma2d.pack import belt_routes
+    from mvma2d.results.belts import belt_outputs
+
+    applied = belted.model.applied
+    rows = belted.histories["applied"]
+    belts = belted.model.belts
+    for b in belts.active:
+        (row,) = np.flatnonzero(np.array(applied.source) == ("lap belt", "upper torso belt", "lower torso belt")[b])
+        out = belt_outputs(belted, b)
+        np.testing.assert_array_equal(rows[:, row, [L.AP_FX, L.AP_FZ]], out[:, [L.BO_FX, L.BO_FZ]])
+        k = int(np.argmin(np.abs(belted.time * 1e3 - 40.0)))   # 40 ms: the harness loaded
+        route = [r for r in belt_routes(belts, belted.model.linkage, belted.histories["q"][k], belted.vehicle[k])
+                 if r.name == applied.source[row]][0]
+        np.testing.assert_allclose(rows[k, row, [L.AP_X, L.AP_Z]], route.points[1], atol=1e-12)
+        if b == 1:
+            force = rows[k, row, [L.AP_FX, L.AP_FZ]]
+            toward = route.points[0] - route.points[1]
+            assert np.linalg.norm(force) > 1000 * 4.448                # the limiter's 1500 lb
+            assert np.cross(force, toward) == pytest.approx(0.0, abs=1e-9 * np.linalg.norm(force))
+            assert force @ toward > 0                                  # it pulls toward the anchor
+
+
+@pytest.mark.parametrize("name", ["example_1", "pushed", "belted"])
 def test_the_record_holds_every_external_force(name, request):
     """Newton for the whole linkage: the joints' and ellipse pairs' forces are internal, so
     sum m (a - g) is the sum of the record's rows at every output time."""
@@ -123,6 +152,29 @@ def test_the_equilibrium_residuals_count_the_head_force():
     plain = TimeZero(mvma2d.load_deck(DECKS / "tutorial_example_1.dat"))()
     lifted = TimeZero(pushed_up)()
     assert lifted.upward_force - plain.upward_force == pytest.approx(40.0, abs=1e-9)
+
+
+def test_the_equilibrium_residuals_count_the_belt_pretension():
+    """A 200 lb pretension of the lower harness (slack -200 lb over SBELT2's 2904 lb/in) pulls the
+    chest toward anchor A4, nearly straight down (heading 85 deg): the upward force of the
+    posture check falls by its vertical component, computed here from the route by hand."""
+    from mvma2d.pack import belt_routes
+    from mvma2d.positioning.equilibrium import TimeZero
+
+    deck = mvma2d.load_deck(DECKS / "tutorial_example_2.dat")
+    plain = TimeZero(deck)()
+    deck.three_belt.lower_slack = -200.0 / 2904.04
+    pulled = TimeZero(deck)
+    after = pulled()
+    model = pulled.last_model
+    route = [r for r in belt_routes(model.belts, model.linkage, model.q0, pulled.last_run.vehicle_half[0])
+             if r.name == "lower torso belt"][0]
+    toward = route.points[0] - route.points[1]
+    slope = 1150.0 / 0.396                                   # lb/in, SBELT2's first piece
+    added = (200.0 / 2904.04 - 0.00172) * slope              # lb, over the deck's own 5 lb
+    down = added * toward[1] / np.linalg.norm(toward)        # along z (down); the vehicle is level
+    assert down > 190.0
+    assert plain.upward_force - after.upward_force == pytest.approx(down, rel=1e-9)
 
 
 def test_the_head_force_row_does_the_work_the_energy_account_books():

@@ -163,15 +163,17 @@ def test_friction_on_a_heavily_loaded_contact_stays_stable_at_1_ms():
     assert saturated["bounded"] <= saturated["fine"] + 0.05
 
 
-@pytest.mark.parametrize("name", ["tutorial_example_1.dat", "tutorial_example_2.dat"])
+@pytest.mark.parametrize("name, put_in", [("tutorial_example_1.dat", 3000.0), ("tutorial_example_2.dat", 1200.0)])
 @pytest.mark.parametrize("step", [1.0, 0.25])
-def test_tutorial_examples_account_for_their_energy_within_one_percent(name, step):
+def test_tutorial_examples_account_for_their_energy_within_one_percent(name, put_in, step):
     """The issue's criterion: at every output time (once 1 % of the run's energy is in).
-    Measured: 0.26 % at 1 ms (0.3 J at 15 ms of 3798 J), below 0.001 % at 0.25 ms."""
+    Measured: Example 1 0.26 % at 1 ms (0.3 J at 15 ms of 3798 J), below 0.001 % at 0.25 ms;
+    Example 2, belted, 0.24 % at 1 ms and 0.0005 % at 0.25 ms. The harness holds the belted
+    occupant back, so the vehicle's inertial load does less work on it (1551 J against 3798 J)."""
     deck = mvma2d.load_deck(DECKS / name)
     deck.controls.integration_step = step
     a = energy_account(quiet(deck))
-    assert a.put_in[-1] > 3000.0   # J: the 30 mph crash's relative kinetic energy and the intrusion
+    assert a.put_in[-1] > put_in   # J: the 30 mph crash's relative kinetic energy and the intrusion
     assert a.worst()[0] < RESIDUAL_LIMIT
     assert np.all(np.diff(a.put_in) >= 0)
     absorbed = [a.absorbed[k] for k in a.absorbed]
@@ -245,20 +247,23 @@ def test_the_energy_figure_draws_the_account(example_1):
     plt.close(fig)
 
 
-def test_every_energy_slot_of_the_state_reaches_the_account(example_1):
+def test_every_energy_slot_of_the_state_reaches_the_account():
     """Each of the N_ENERGY slots, and each contact energy, changes the residual, the energy put in or
     what an element absorbed when it changes: no submodel's energy is integrated and then left out
-    of the account."""
+    of the account. Example 2: it has every kind of slot in use (joints, muscles' dampers, neck,
+    shoulder, contacts and the three belts)."""
     import dataclasses
 
-    base = energy_account(example_1)
+    example_2 = quiet(mvma2d.load_deck(DECKS / "tutorial_example_2.dat"))
+
+    base = energy_account(example_2)
 
     def moved(key, index):
-        histories = dict(example_1.histories)
+        histories = dict(example_2.histories)
         histories[key] = histories[key].copy()
         histories[key][(slice(None), *index)] += 1.0    # J, from the first row on
-        r = dataclasses.replace(example_1, histories=histories)
-        r.keep_model(example_1.model)
+        r = dataclasses.replace(example_2, histories=histories)
+        r.keep_model(example_2.model)
         a = energy_account(r)
         same = [np.allclose(x, y, rtol=0, atol=1e-6) for x, y in
                 [(a.residual, base.residual), (a.put_in, base.put_in),
@@ -267,5 +272,5 @@ def test_every_energy_slot_of_the_state_reaches_the_account(example_1):
 
     missed = [k for k in range(L.N_ENERGY) if not moved("energy", (k,))]
     assert missed == []
-    loaded = int(np.argmax(np.nan_to_num(example_1.histories["contacts"][..., L.CO_NORMAL]).max(axis=0)))
+    loaded = int(np.argmax(np.nan_to_num(example_2.histories["contacts"][..., L.CO_NORMAL]).max(axis=0)))
     assert all(moved("contact_energy", (loaded, c)) for c in range(L.N_CONTACT_ENERGY))

@@ -3,9 +3,11 @@ leave the results unchanged (issue 14).
 
 ``tests/data/key_histories.npz`` holds, for Examples 1 and 2 at their own step, the coordinates,
 rates and accelerations at the output times, the energy states, every contact's outputs and the
-per-step MU record, as this machine computed them at commit c2911ab. Regenerate it only when a
-change of results is intended and explained: ``python -m tests.test_key_histories``. The tolerance (1e-10 relative to each array's largest value) lets
-another CPU's rounding through; on this machine the arrays are identical.
+per-step MU record, as this machine computed them. Regenerate it only when a change of results is
+intended and explained: ``python -m tests.test_key_histories``. Regenerated for issue 15: the
+belts' energy slots and outputs widened "energy" and "elements" (Example 1's values unchanged,
+within 5e-14 of each array's largest), and Example 2 runs belted. The tolerance (1e-10 relative
+to each array's largest value) lets another CPU's rounding, and the compiler's, through.
 """
 
 import warnings

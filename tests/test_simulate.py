@@ -73,16 +73,48 @@ def test_incompatible_unloading_met_in_the_run_is_warned_about_by_interaction():
     assert len(said) == 1 and "HIPMATL (HIP on SEAT CUSHION / CUSHION LINE 1)" in said[0]
 
 
-def test_example_2_warns_that_its_belts_are_not_simulated():
+def _deck_warnings(deck):
     import warnings
+
+    import mvma2d
+
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        result = mvma2d.simulate(deck)
+    return result, [str(w.message) for w in caught if issubclass(w.category, mvma2d.DeckWarning)]
+
+
+def test_example_2_runs_its_belts_and_the_advanced_system_is_said_to_be_missing():
+    import mvma2d
+    from mvma2d.deck.model import AdvancedBeltSystem
+    from tests.conftest import DECKS
+
+    deck = mvma2d.load_deck(DECKS / "tutorial_example_2.dat")
+    deck.controls.end_time = 10.0
+    result, said = _deck_warnings(deck)
+    assert not any("does not simulate" in m for m in said)
+    assert result.model.belts.active == [0, 1, 2]
+    deck.controls.belt_system = 1                    # the lap belt alone
+    assert _deck_warnings(deck)[0].model.belts.active == [0]
+    deck.controls.belt_system = 3
+    deck.advanced_belt = AdvancedBeltSystem()
+    result, said = _deck_warnings(deck)
+    assert any("does not simulate the advanced belt system (card 102 field 1 = 3)" in m for m in said)
+    assert result.model.belts.active == []
+
+
+def test_a_belt_shorter_than_its_in_plane_length_is_a_deck_error():
+    """SPEC BLT-G4a: the unstretched length less the slack must cover the in-plane distance at the
+    start (the rest is the constant out-of-plane part)."""
+    import pytest
 
     import mvma2d
     from tests.conftest import DECKS
 
     deck = mvma2d.load_deck(DECKS / "tutorial_example_2.dat")
-    deck.controls.end_time = 10.0
-    with warnings.catch_warnings(record=True) as caught:
-        warnings.simplefilter("always")
+    deck.three_belt.upper_length = 14.0              # in-plane 15.04 in at the start
+    with pytest.raises(mvma2d.DeckError) as info:
         mvma2d.simulate(deck)
-    said = [str(w.message) for w in caught if issubclass(w.category, mvma2d.DeckWarning)]
-    assert any("does not simulate belts (card 102 field 1)" in m for m in said)
+    (issue,) = info.value.issues
+    assert (issue.card, issue.field) == (701, 3)
+    assert str(issue).count("upper torso belt") == 1 and "15.04 in" in str(issue) and "14 in" in str(issue)

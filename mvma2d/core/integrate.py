@@ -74,6 +74,7 @@ class Submodels(NamedTuple):
     neck: sm.Neck
     shoulder: sm.Shoulder
     head_force: sm.HeadForce
+    belts: sm.Belts
 
 
 #: rates beyond these mean the solution has run away [rad/s, m/s]
@@ -157,6 +158,7 @@ def derivatives(t, y, dy, model, ws, vrow, record):
     supplied += sm.add_neck(model.neck, t, vrow, q, qd, ws, dy, record)
     supplied += sm.add_shoulder(model.shoulder, t, vrow, q, qd, ws, dy, record)
     supplied += sm.add_head_force(model.head_force, t, vrow, q, qd, ws, dy, record)
+    supplied += sm.add_belts(model.belts, t, vrow, q, qd, ws, dy, record)
     dy[ne + E_SUPPLIED] = supplied
     for k in range(NQ):
         h[k] = Q[k] - h[k]
@@ -180,6 +182,7 @@ def update_path_state(t, dt, y, model, ws, vrow):
     sm.update_neck(model.neck, t, dt, vrow, q, qd, ws)
     sm.update_shoulder(model.shoulder, t, dt, vrow, q, qd, ws)
     sm.update_head_force(model.head_force, t, dt, vrow, q, qd, ws)
+    sm.update_belts(model.belts, t, dt, vrow, q, qd, ws)
 
 
 @jit

@@ -129,6 +129,43 @@ N_JOINT_ROWS = 10
 HF_ON, HF_FRAME, HF_POINT_X, HF_POINT_Z = 0, 1, 2, 3   # switch, 0 inertial / 1 head axes, m, m
 N_HEAD_FORCE = 4
 
+# three-belt system (cards 218, 501, 701-703; mvma2d.core.belts): a belt is straight webbing from
+# one vehicle anchor (two for the lap belt, which slides freely through its body point) to a point
+# fixed on a body link
+BELT_LAP, BELT_UPPER, BELT_LOWER = 0, 1, 2
+N_BELT = 3
+# rows of the belt parameter array
+(BT_ON,                  # 1.0: the belt is simulated
+ BT_BODY,                # body 0-7 of the attachment point
+ BT_BASE,                # linkage point (core.linkage J_*) the attachment is measured from
+ BT_XI, BT_ZETA,         # attachment from that point along the body axes i_b, k_b [m]
+ BT_ANCHOR,              # anchor x, z in the vehicle frame [m]
+ BT_SECOND_ANCHOR,       # lap belt: the other anchor x, z [m]
+ BT_SEGMENTS,            # 1 strap, 2 the lap belt's two segments through its body point
+ BT_DISTANCE0,           # in-plane length at the start time [m]
+ BT_SLACK,               # initial slack [m]; negative: pretension
+ BT_LENGTH,              # unstretched three-dimensional length [m]
+ BT_STRAIN,              # 1.0: the webbing curves are in strain
+ BT_MATERIAL,            # row of the webbing material arrays
+ BT_BREAKING,            # breaking force [N]; 0: never breaks
+ BT_FAILURE_DURATION,    # time over which a broken belt's tension falls to zero [s]
+ BT_APPLIED,             # its row of the applied force record
+ ), N_BELT_PARAM = blocks(1, 1, 1, 1, 1, 2, 2, 1, 1, 1, 1, 1, 1, 1, 1, 1)
+BS_BROKEN = 0            # time the belt broke [s]; -1: intact
+N_BELT_STATE = 1
+# outputs of each belt at an output time (category 4, Figure 13-33)
+(BO_DEFLECTION,          # elongation beyond the taut length [m] (negative while slack)
+ BO_STRAIN,              # elongation over the unstretched length
+ BO_RATE,                # elongation rate [m/s]
+ BO_RING_TENSION,        # tension of a ring strap balancing the belt's ring [N] (none in the three-belt system)
+ BO_UNADJUSTED,          # tension of the webbing law, after any failure ramp [N]
+ BO_ADJUSTMENT,          # interbelt adjustment [N] (none in the three-belt system)
+ BO_TENSION,             # resultant tension [N]
+ BO_HEADING,             # angle of the line from anchor to body point, vehicle frame [rad] (0 without tension)
+ BO_ABSORBED,            # energy a complete unloading from the largest elongation would leave absorbed [J]
+ BO_FX, BO_FZ,           # force on the body, inertial [N]
+ ), N_BELT_OUT = blocks(*([1] * 11))
+
 # energies integrated with the motion [J] (the energy account, mvma2d.results.energy): what
 # the dampers absorbed (>= 0), then the work done on the occupant relative to the vehicle by
 # each force element, by gravity and by the vehicle's motion (the inertial load)
@@ -142,10 +179,11 @@ N_HEAD_FORCE = 4
  E_NECK_WORK,            # neck axial spring and damper
  E_SHOULDER_WORK,        # shoulder springs and damper
  E_HEAD_FORCE_WORK,      # head applied force (cards 605, 606)
+ E_BELT,                 # energy each belt took from the occupant (tension times elongation rate), BELT_* order
  E_GRAVITY_WORK,         # gravity, relative to the vehicle
  E_VEHICLE_WORK,         # the inertial load of the vehicle's motion
  E_SUPPLIED,             # positive part of the work of gravity, the vehicle, the head force and moving regions
- ), N_ENERGY = blocks(NJ, NJ, N_MUSCLE_SITE, 1, 1, NJ, N_MUSCLE_SITE, 1, 1, 1, 1, 1, 1)
+ ), N_ENERGY = blocks(NJ, NJ, N_MUSCLE_SITE, 1, 1, NJ, N_MUSCLE_SITE, 1, 1, 1, N_BELT, 1, 1, 1)
 # then, for each interaction (ellipse-segment pairs, then ellipse pairs), three more [J]
 EC_NORMAL = 0            # energy into the materials: normal force times deflection rate
 EC_FRICTION = 1          # absorbed by friction (>= 0)
@@ -162,7 +200,8 @@ JC_MUSCLE = 4
  EL_SHOULDER,            # shoulder spring x, z, damper x, z [N] (upper torso axes), excursion muscle [N], link muscle [N-m]
  EL_MUSCLE_TENSION,      # the eleven muscle tensions [N-m or N]
  EL_STOP_ENERGY,         # energy the eight joint stops would absorb on unloading now [J]
- ), N_ELEMENT = blocks(NJ * N_JOINT_COMPONENTS, 1, 1, 1, 6, N_MUSCLE_SITE, NJ)
+ EL_BELT,                # N_BELT_OUT outputs of each belt (BO_*), BELT_* order
+ ), N_ELEMENT = blocks(NJ * N_JOINT_COMPONENTS, 1, 1, 1, 6, N_MUSCLE_SITE, NJ, N_BELT * N_BELT_OUT)
 
 # ---------------------------------------------------------------------------
 # mvma2d.core.interaction: contact ellipses, interior segments, interactions.

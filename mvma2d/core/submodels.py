@@ -29,11 +29,31 @@ from typing import NamedTuple
 
 import numpy as np
 
+from mvma2d.core import belts as cb
 from mvma2d.core import interaction as ia
 from mvma2d.core import joints as jt
 from mvma2d.core import linkage as cl
+from mvma2d.core import materials as cmat
 from mvma2d.core._jit import helper, jit_inline
 from mvma2d.core.layout import (
+    BO_ABSORBED,
+    BO_DEFLECTION,
+    BO_FX,
+    BO_FZ,
+    BO_HEADING,
+    BO_RATE,
+    BO_STRAIN,
+    BO_TENSION,
+    BO_UNADJUSTED,
+    BT_APPLIED,
+    BT_BASE,
+    BT_BODY,
+    BT_LENGTH,
+    BT_ON,
+    BT_STRAIN,
+    BT_XI,
+    BT_ZETA,
+    E_BELT,
     E_FRICTION,
     E_HEAD_FORCE_WORK,
     E_JOINT_WORK,
@@ -44,6 +64,7 @@ from mvma2d.core.layout import (
     E_SHOULDER_DAMPER,
     E_SHOULDER_WORK,
     E_VISCOUS,
+    EL_BELT,
     EL_JOINT,
     EL_MUSCLE_TENSION,
     EL_NECK_DAMPER,
@@ -62,6 +83,8 @@ from mvma2d.core.layout import (
     MS_NECK_AXIAL,
     MS_SHOULDER_EXCURSION,
     MS_SHOULDER_LINK,
+    N_BELT,
+    N_BELT_OUT,
     N_JOINT_COMPONENTS,
     N_JOINT_TORQUE,
     NJ,
@@ -141,6 +164,18 @@ class HeadForce(NamedTuple):
     value: np.ndarray      # [N]
     start: np.ndarray      # (3,) int64
     applied_row: int       # its row of the applied force record
+
+
+class Belts(NamedTuple):
+    """The three-belt system (cards 218, 501, 701-703; :mod:`mvma2d.core.belts`)."""
+
+    params: np.ndarray          # (N_BELT, N_BELT_PARAM), BELT_* rows
+    materials: np.ndarray       # the webbing materials (core.materials arrays)
+    curves: np.ndarray
+    points: np.ndarray
+    state: np.ndarray           # (N_BELT, N_BELT_STATE)
+    material_state: np.ndarray  # (N_BELT, N_MATERIAL_STATE)
+    active: int                 # number of belts simulated (0: the submodel does nothing)
 
 
 class Contacts(NamedTuple):
@@ -376,3 +411,63 @@ def update_contacts(sub, t, dt, vrow, q, qd, ws):
     ia.update_contacts(t, vrow, ws.vehicle, q, qd, ws.pos, ws.jac, sub.ellipses, sub.segments, sub.motion,
                        sub.motion_start, sub.pairs, sub.body_pairs, sub.materials, sub.curves, sub.points,
                        sub.controls, sub.placed, sub.state, sub.material_state)
+
+
+@jit_inline
+def add_belts(sub, t, vrow, q, qd, ws, dy, record):
+    """Each belt's tension along its segments, at its body point."""
+    for b in range(N_BELT):
+        dy[_ENERGY + E_BELT + b] = 0.0
+    if sub.active == 0:
+        return 0.0
+    p = sub.params
+    rp, Jp = ws.rp, ws.Jp
+    for b in range(N_BELT):
+        if p[b, BT_ON] == 0.0:
+            continue
+        cl.point(int(p[b, BT_BASE]), int(p[b, BT_BODY]), p[b, BT_XI], p[b, BT_ZETA], q, qd, ws.pos, ws.jac,
+                 ws.gam, rp, Jp, ws.gp)
+        d, sx, sz = cb.belt_span(p, b, ws.vehicle, vrow, rp[0], rp[1])
+        delta, x = cb.elongation(p, b, d)
+        tension = cb.belt_tension(p, b, sub.materials, sub.curves, sub.points, sub.material_state, sub.state, t, x)
+        fx = tension * sx
+        fz = tension * sz
+        cl.add_point_force(Jp, fx, fz, ws.Q)
+        rate = 0.0  # -s . (J_P u): the elongation rate
+        for k in range(NQ):
+            rate -= (Jp[0, k] * sx + Jp[1, k] * sz) * ws.u[k]
+        dy[_ENERGY + E_BELT + b] = tension * rate
+        if record:
+            out = EL_BELT + N_BELT_OUT * b
+            for c in range(N_BELT_OUT):
+                ws.elements[out + c] = 0.0
+            length = p[b, BT_LENGTH]
+            ws.elements[out + BO_DEFLECTION] = delta
+            ws.elements[out + BO_STRAIN] = delta / length if length > 0.0 else 0.0
+            ws.elements[out + BO_RATE] = rate
+            ws.elements[out + BO_UNADJUSTED] = tension
+            ws.elements[out + BO_TENSION] = tension
+            ws.elements[out + BO_HEADING] = cb.belt_heading(ws.vehicle, vrow, -sx, -sz) if tension > 0.0 else 0.0
+            scale = length if p[b, BT_STRAIN] != 0.0 else 1.0  # N per unit strain -> J
+            ws.elements[out + BO_ABSORBED] = cmat.absorbed_energy(sub.material_state, b) * scale
+            ws.elements[out + BO_FX] = fx
+            ws.elements[out + BO_FZ] = fz
+            ia.record_applied(ws.applied, int(p[b, BT_APPLIED]), rp[0], rp[1], fx, fz)
+    return 0.0
+
+
+@jit_inline
+def update_belts(sub, t, dt, vrow, q, qd, ws):
+    """The webbing histories and the breaking of each belt."""
+    if sub.active == 0:
+        return
+    p = sub.params
+    cl.kinematics(ws.linkage, q, qd, ws.pos, ws.jac, ws.gam)
+    for b in range(N_BELT):
+        if p[b, BT_ON] == 0.0:
+            continue
+        cl.point(int(p[b, BT_BASE]), int(p[b, BT_BODY]), p[b, BT_XI], p[b, BT_ZETA], q, qd, ws.pos, ws.jac,
+                 ws.gam, ws.rp, ws.Jp, ws.gp)
+        d, _, _ = cb.belt_span(p, b, ws.vehicle, vrow, ws.rp[0], ws.rp[1])
+        _, x = cb.elongation(p, b, d)
+        cb.belt_update(p, b, sub.materials, sub.curves, sub.points, sub.material_state, sub.state, t, x)

@@ -254,9 +254,14 @@ _card(217, "natural angles", "joints", [
 _card(218, "three-belt attachment points", "belts", [
     F(1, "lap_attachment[0]", NUMBER, "inferred", _L), F(2, "lap_attachment[1]", NUMBER, "inferred", _L),
     R(3), R(4), R(5),
-    F(6, "upper_attachment[0]", NUMBER, "inferred", _L), F(7, "upper_attachment[1]", NUMBER, "inferred", _L),
+    F(6, "upper_attachment[0]", NUMBER, "confirmed", _L), F(7, "upper_attachment[1]", NUMBER, "confirmed", _L),
     F(8, "lower_attachment[0]", NUMBER, "inferred", _L), F(9, "lower_attachment[1]", NUMBER, "inferred", _L),
-], extra=("three_belt",), note="Slide 9-4: attachment points are xi-zeta coordinates relative to body joints.")
+], extra=("three_belt",), note="Slide 9-4: attachment points are xi-zeta coordinates relative to body joints: "
+   "from the proximal joint of the link (lower neck joint for the upper torso, upper spine joint for the middle "
+   "torso, lower spine joint for the lower torso), xi along the link toward the feet, zeta toward the back. "
+   "Example 2's printed heading of the upper belt at 0 ms, -26.485 deg, confirms it for fields 6-7 (measured from "
+   "the centre of mass it would be -43.5 deg). The attachments are rigid: no card names a link material for "
+   "Module 6-2's shared deformation.")
 
 _card(219, "contact ellipse", "ellipses", [
     F(1, "name", NAME, "confirmed", "name"),
@@ -397,10 +402,13 @@ _card(501, "belt anchors", "belts", [
 ], note="A1 x, z, A2 x, z, A3 x, z, A4 x, z in the vehicle frame.")
 _card(701, "three-belt lengths, slacks, breaking", "belts", [
     F(1, "lap_length", NUMBER, "inferred", _L), F(2, "lap_slack", NUMBER, "inferred", _L),
-    F(3, "upper_length", NUMBER, "inferred", _L),
-    F(4, "upper_slack", NUMBER, "inferred", _L, "negative: pretension (slide 13-23)"),
+    F(3, "upper_length", NUMBER, "confirmed", _L, "three-dimensional; its out-of-plane part is the length less "
+      "the slack less the in-plane distance at the start"),
+    F(4, "upper_slack", NUMBER, "confirmed", _L, "negative: pretension (slide 13-23); -.00178 on 6% WEBBING #1 "
+      "pulls the printed 5.009 lb"),
     F(5, "lap_breaking_force", NUMBER, "inferred", "force"), F(6, "torso_breaking_force", NUMBER, "inferred", "force"),
-    F(7, "failure_duration", NUMBER, "inferred", "time"),
+    F(7, "failure_duration", NUMBER, "inferred", "time", "the tension of a belt whose law reached its breaking "
+      "force (at the end of a step) falls linearly to zero over this time (defined), and stays zero"),
 ], extra=("three_belt",))
 _card(702, "three-belt lap webbing and lower harness", "belts", [
     F(1, "lap_webbing", NAME, "confirmed", "name", "NO STRENGTH, assigned to the lap belt (slide 13-23)"),
@@ -409,7 +417,7 @@ _card(702, "three-belt lap webbing and lower harness", "belts", [
     F(8, "webbing_measure", INTEGER, "inferred", "switch", "1: force against elongation in inches"),
 ], extra=("three_belt",))
 _card(703, "three-belt harness webbings", "belts", [
-    F(1, "upper_webbing", NAME, "confirmed", "name"), F(5, "lower_webbing", NAME, "confirmed", "name"),
+    F(1, "upper_webbing", NAME, "confirmed", "name"), F(5, "lower_webbing", NAME, "inferred", "name"),
 ], extra=("three_belt",))
 _card(710, "advanced belt system design", "belts", [
     F(1, "ring_types[0]", INTEGER, "defined", "switch"), F(2, "ring_types[1]", INTEGER, "defined", "switch"),

@@ -19,6 +19,7 @@ from mvma2d.core import vehicle as cv
 from mvma2d.core.contact import FRICTION_RAMP_LIMIT
 from mvma2d.deck import units
 from mvma2d.deck.model import MUSCLE_SITES, Deck, Muscle, Table
+from mvma2d.pack.belts import BELT_NAMES, BeltModel, belt_model
 from mvma2d.pack.contacts import ContactModel, contact_model
 
 STANDARD_GRAVITY = {units.ENGLISH: 32.174, units.METRIC: 9.80665}  # ft/s^2, m/s^2 (slide 12-7)
@@ -63,11 +64,11 @@ class AppliedForces:
 
     Every external force on the occupant has a row, whatever submodel applies it: one per
     ellipse-segment interaction, two per ellipse pair (its first ellipse, then the second, which
-    takes the opposite force), one for the head force of cards 605, 606.
+    takes the opposite force), one for the head force of cards 605, 606, one per belt.
     """
 
     body: np.ndarray        # (n,) int64: body 0-7 the force acts on
-    source: list[str]       # the submodel: "contact" or "head force"
+    source: list[str]       # the submodel: "contact", "head force" or the belt ("lap belt", ...)
     interaction: np.ndarray  # (n,) int64: the contact interaction (output order), -1 for others
     ellipse: np.ndarray     # (n,) int64: the contact ellipse it acts on, -1 for others
     reaction: np.ndarray    # (n,) bool: the second side of an ellipse pair
@@ -81,8 +82,9 @@ class AppliedForces:
         return np.flatnonzero(self.body == body)
 
 
-def applied_forces(contacts: ContactModel, head_force: bool) -> AppliedForces:
-    """The rows of the applied force record, in the order the submodels write them."""
+def applied_forces(contacts: ContactModel, head_force: bool, belts: BeltModel | None = None) -> AppliedForces:
+    """The rows of the applied force record, in the order the submodels write them (the belts'
+    rows follow the others: ``belt_model`` numbers them from ``applied_forces(contacts, head_force).n``)."""
     bodies = contacts.ellipses[:, L.CE_BODY].astype(np.int64)
     ellipse = [int(e) for e, _ in contacts.pairs]
     interaction = list(range(len(ellipse)))
@@ -97,6 +99,12 @@ def applied_forces(contacts: ContactModel, head_force: bool) -> AppliedForces:
     if head_force:
         source.append("head force")
         body.append(L.HEAD)
+        ellipse.append(-1)
+        interaction.append(-1)
+        reaction.append(False)
+    for b in belts.active if belts is not None else []:
+        source.append(BELT_NAMES[b])
+        body.append(int(belts.params[b, L.BT_BODY]))
         ellipse.append(-1)
         interaction.append(-1)
         reaction.append(False)
@@ -133,6 +141,7 @@ class Model:
     qd0: np.ndarray         # (14,) their rates
     forces: ForceModel
     contacts: ContactModel
+    belts: BeltModel
 
     @property
     def layout(self) -> StateLayout:
@@ -142,7 +151,7 @@ class Model:
     @property
     def applied(self) -> AppliedForces:
         """The rows of the applied force record."""
-        return applied_forces(self.contacts, self.forces.head[L.HF_ON] != 0.0)
+        return applied_forces(self.contacts, self.forces.head[L.HF_ON] != 0.0, self.belts)
 
     def submodels(self) -> ci.Submodels:
         """The core's bundle of force submodels over these arrays, with fresh path state.
@@ -157,7 +166,8 @@ class Model:
         state = np.zeros((n, L.N_CONTACT_STATE))
         state[:, L.CS_SPLIT] = -1.0  # no previous split to start the first search from
         layout, applied = self.layout, self.applied
-        head_row = applied.n - 1 if f.head[L.HF_ON] != 0.0 else 0
+        head_row = applied.source.index("head force") if "head force" in applied.source else 0
+        b = self.belts
         return ci.Submodels(
             contacts=sm.Contacts(c.ellipses, c.segments, c.motion, c.motion_start, c.pairs, c.body_pairs,
                                  c.friction, c.materials, c.curves, c.points, c.controls,
@@ -168,7 +178,10 @@ class Model:
                              muscles),
             neck=sm.Neck(f.neck, muscles),
             shoulder=sm.Shoulder(f.shoulder, np.zeros(L.N_SHOULDER_STATE), muscles),
-            head_force=sm.HeadForce(f.head, f.head_time, f.head_value, f.head_start, head_row))
+            head_force=sm.HeadForce(f.head, f.head_time, f.head_value, f.head_start, head_row),
+            belts=sm.Belts(b.params, b.webbing.materials, b.webbing.curves, b.webbing.points,
+                           np.full((L.N_BELT, L.N_BELT_STATE), -1.0), np.zeros((L.N_BELT, cmat.N_MATERIAL_STATE)),
+                           len(b.active)))
 
 
 def gravity_si(deck: Deck) -> float:
@@ -424,9 +437,10 @@ def pack(deck: Deck) -> Model:
     tc = time_control(deck)
     forces = force_model(deck, q0)
     forces.joints[:, L.J_THRESHOLD] = stable_friction_thresholds(linkage, forces.joints, q0, tc.step)
-    contacts = contact_model(deck, q0, linkage, vehicle_at(vehicle, tc, np.array([tc.start]))[0],
-                             math.hypot(vehicle.vx0, vehicle.vz0), tc.step)
-    return Model(gravity_si(deck), tc, vehicle, linkage, q0, qd0, forces, contacts)
+    vehicle0 = vehicle_at(vehicle, tc, np.array([tc.start]))[0]
+    contacts = contact_model(deck, q0, linkage, vehicle0, math.hypot(vehicle.vx0, vehicle.vz0), tc.step)
+    belts = belt_model(deck, q0, linkage, vehicle0, applied_forces(contacts, forces.head[L.HF_ON] != 0.0).n)
+    return Model(gravity_si(deck), tc, vehicle, linkage, q0, qd0, forces, contacts, belts)
 
 
 def vehicle_at(vehicle: VehicleArrays, tc: TimeControl, times: np.ndarray) -> np.ndarray:

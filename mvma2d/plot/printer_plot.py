@@ -10,7 +10,8 @@ Character scheme (later layers overwrite earlier ones):
 1. ``A``, ``B``, ``C``, ... region segments, one letter per region in deck
    order (cycling after ``Z``);
 2. ``a``, ``b``, ``c``, ... contact ellipse outlines, one letter per ellipse in
-   deck order (cycling after ``z``);
+   deck order (cycling after ``z``), then ``=`` the belts from their anchors to
+   their attachment points (not in the original);
 3. ``.`` link lines (head centre of gravity to upper neck, neck, spine, hip to
    knee to the foot, shoulder rest to shoulder to elbow to the hand; the lower
    leg and arm end at twice their centre of gravity, as in ``plot.stick``);
@@ -44,7 +45,7 @@ the input units): inches or centimetres.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -53,7 +54,7 @@ from mvma2d.core import layout as L
 from mvma2d.core import linkage as cl
 from mvma2d.core import vehicle as cv
 from mvma2d.deck import units
-from mvma2d.pack import pack, vehicle_at
+from mvma2d.pack import belt_routes, pack, vehicle_at
 from mvma2d.results import frames
 
 MAX_FRAMES = 27
@@ -88,12 +89,14 @@ class Geometry:
     points: np.ndarray                 # (NP, 2): centres of mass then joints 1-9 (linkage order)
     ellipses: list                     # (centre (2,), along, across, angle alpha) per deck ellipse
     segments: list                     # (region index, (2, 2) endpoints) per interior segment
+    belts: list = field(default_factory=list)  # (belt name, (k, 2) anchor, attachment[, anchor]) per belt
 
     def outline_points(self) -> np.ndarray:
         """Every point whose position bounds the drawing (for fitting the frame)."""
         pts = [self.points, 2 * self.points[[cl.CM_LOWER_LEG, cl.CM_LOWER_ARM]]
                - self.points[[cl.J_KNEE, cl.J_ELBOW]], np.zeros((1, 2))]
         pts += [ends for _, ends in self.segments]
+        pts += [route for _, route in self.belts]
         for centre, a, b, _ in self.ellipses:
             r = max(a, b)
             pts.append(centre + np.array([[-r, -r], [r, r]]))
@@ -180,7 +183,9 @@ def geometry(model, q: np.ndarray, vehicle_row: np.ndarray, time_s: float, lengt
                                                   v[cv.THETA], v[cv.OMEGA])
         ends = frames.relative_position(vehicle, np.array([[[xa, za], [xb, zb]]]))[0] / length_unit
         segments.append((int(c.segments[g, L.SG_REGION]), ends))
-    return Geometry(round(time_s * 1e3, 6), rel, ellipses, segments)
+    belts = [(route.name, frames.relative_position(vehicle, route.points[None])[0] / length_unit)
+             for route in belt_routes(model.belts, model.linkage, q, v)]
+    return Geometry(round(time_s * 1e3, 6), rel, ellipses, segments, belts)
 
 
 def _line(grid, frame: Frame, p0, p1, ch: str) -> None:
@@ -237,6 +242,9 @@ def raster(geo: Geometry, frame: Frame) -> list[list[str]]:
         t = np.linspace(0.0, 2 * math.pi, n, endpoint=False)
         for ct, st in zip(np.cos(t), np.sin(t)):
             _point(grid, frame, centre + a * ct * u + b * st * w, ellipse_letter(k))
+    for _, route in geo.belts:
+        for p0, p1 in zip(route[:-1], route[1:]):
+            _line(grid, frame, p0, p1, "=")
     p = geo.points
     for i, j in _LINKS:
         _line(grid, frame, p[i], p[j], ".")

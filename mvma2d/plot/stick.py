@@ -1,5 +1,6 @@
-"""Stick figures of the occupant with its contact ellipses, the vehicle interior and the contact
-forces, in vehicle axes: single frames, small multiples and animations.
+"""Stick figures of the occupant with its contact ellipses, the vehicle interior, the belts (green,
+anchor to attachment point) and the forces applied to the body, in vehicle axes: single frames,
+small multiples and animations.
 
 Lengths are in the deck's output length unit (in or cm), forces in its force
 unit (lb or N). A contact force is an arrow from the contact point in the
@@ -32,7 +33,7 @@ _DISTAL = [(cl.J_KNEE, cl.CM_LOWER_LEG), (cl.J_ELBOW, cl.CM_LOWER_ARM)]
 
 def draw_posture(ax, geo: Geometry, *, arrows=(), force_scale: float = 0.0, label: str = "in",
                  title: str | None = None, limits=None):
-    """Draw one posture: links, centres of mass, ellipses, interior segments and force arrows.
+    """Draw one posture: links, centres of mass, ellipses, interior segments, belts and force arrows.
 
     Parameters
     ----------
@@ -58,6 +59,8 @@ def draw_posture(ax, geo: Geometry, *, arrows=(), force_scale: float = 0.0, labe
                              color="tab:blue", lw=1))
     for _, ends in geo.segments:
         ax.plot(*ends.T, "-", color="tab:brown", lw=2)
+    for _, route in geo.belts:
+        ax.plot(*route.T, "-", color="tab:green", lw=2.5, alpha=0.8, solid_capstyle="round")
     if force_scale > 0:
         for point, force in arrows:
             # drawn, cut at the frame, even when its tip leaves the axes (matplotlib would hide it)

@@ -12,8 +12,8 @@ on every mass point, ``-I alpha`` on every body), ``W_gravity`` gravity's work o
 the motion relative to the vehicle, ``W_head`` the head applied force's (cards 605,
 606) and ``W_regions`` that of moving or inertial regions. ``E_e`` is the energy
 each force element took from the occupant: what it stores plus what it has absorbed
-(joint resistance, muscles, neck, shoulder; each contact's normal force into its
-materials and its friction). Every work is integrated with the motion by the same
+(joint resistance, muscles, neck, shoulder; each belt's tension times its elongation
+rate; each contact's normal force into its materials and its friction). Every work is integrated with the motion by the same
 Runge-Kutta step, so the residual is the step's own error: zero for the exact
 solution, falling as ``dt**4`` while the step resolves the motion, and large when
 a stiff element is integrated unstably.
@@ -33,6 +33,7 @@ import pandas as pd
 from mvma2d.core import integrate as ci
 from mvma2d.core import layout as L
 from mvma2d.core import linkage as cl
+from mvma2d.pack import BELT_NAMES
 from mvma2d.results.occupant import JOINTS, RunView
 
 #: the residual fraction of the energy put in above which a run's step is called too large
@@ -123,6 +124,8 @@ def energy_account(result) -> EnergyAccount:
     absorbed["neck"] = e[:, L.E_NECK_DAMPER]
     elements["shoulder"] = -e[:, L.E_SHOULDER_WORK]
     absorbed["shoulder"] = e[:, L.E_SHOULDER_DAMPER]
+    for b in run.model.belts.active:
+        elements[BELT_NAMES[b]] = e[:, L.E_BELT + b]
     contacts: dict[str, list[int]] = {}
     for k, (ellipse, against, _segment) in enumerate(run.model.contacts.interaction_names()):
         contacts.setdefault(f"{ellipse} on {against}", []).append(k)

@@ -18,12 +18,15 @@ from mvma2d.errors import DeckError, ResultFileError
 from mvma2d.io.text import read_toml, write_toml
 from mvma2d.pack import pack
 from mvma2d.results import categories
+from mvma2d.results.belts import CSV_NAME as BELTS_CSV
+from mvma2d.results.belts import belt_forces
 from mvma2d.results.energy import energy_table
 from mvma2d.results.format import display_system
 from mvma2d.results.registry import BUILDERS
 
-FORMAT_VERSION = 5  # 2: contact outputs (histories["contacts"]); 3: the MU record's body angles; 4: the energy
-#                     account; 5: the applied force record (histories["applied"])
+FORMAT_VERSION = 6  # 2: contact outputs (histories["contacts"]); 3: the MU record's body angles; 4: the energy
+#                     account; 5: the applied force record (histories["applied"]); 6: the belts' energy
+#                     slots and outputs
 
 
 @dataclass
@@ -155,6 +158,17 @@ class Result:
         """
         return energy_table(self, display_system(self.deck, units))
 
+    def belts(self, *, units: str | None = None) -> pd.DataFrame:
+        """The belt pages of category 4 (:func:`mvma2d.results.belts.belt_forces`): one row per
+        simulated belt and output time, as Figure 13-33 prints them; empty without belts.
+
+        Parameters
+        ----------
+        units : {None, 'english', 'metric', 'si'}
+            None takes the deck's output unit system. Time is in ms.
+        """
+        return belt_forces(self, display_system(self.deck, units))
+
     def to_csv(self, folder, *, units: str | None = None) -> list[Path]:
         """Write one CSV per available category into ``folder``; return the paths.
 
@@ -171,6 +185,14 @@ class Result:
                     fh.write(f"# {line}\n")
                 fh.write(f"# category {n}: {categories.TITLES[n]}\n")
                 self.table(n, units=units).to_csv(fh, index=False, float_format="%.10g")
+            written.append(path)
+        if self.model.belts.active and 4 in self.categories:
+            path = folder / BELTS_CSV
+            with path.open("w", encoding="utf-8", newline="") as fh:
+                for line in title_lines(self.deck):
+                    fh.write(f"# {line}\n")
+                fh.write(f"# category 4: {categories.TITLES[4]}: the belt pages\n")
+                self.belts(units=units).to_csv(fh, index=False, float_format="%.10g")
             written.append(path)
         path = folder / "energy_account.csv"
         with path.open("w", encoding="utf-8", newline="") as fh:
