@@ -16,13 +16,10 @@
 # %% [markdown]
 # # Module 9: Belt Restraint Systems
 #
-# **What mvma2d does today: it reads, checks and writes every belt card (the three-belt system,
-# cards 218, 501, 701-703, and the advanced belt system, 710-715, with their webbing materials
-# 704-708), but it does not simulate belts yet.** `simulate` warns and the occupant moves as if
-# unbelted. This notebook therefore shows the belt data of Tutorial Example 2 and what can be
-# computed from it without the belt submodel: the geometry at time zero and the webbing's
-# force-deflection behaviour, which the Module 6 material model does compute. It shows no belt
-# forces of a simulated crash.
+# mvma2d simulates the **three-belt system** (card 102 field 1 = 1 or 2): a one-piece lap belt
+# sliding freely through its point on the lower torso, and upper and lower torso harness straps,
+# each webbing a Module 6 material. The advanced seven-segment system (field 1 = 3, rings and
+# inertia reels) is read and checked but not simulated yet: `simulate` says so.
 #
 # ## The tutorial's belt systems
 #
@@ -32,10 +29,9 @@
 # to any torso element and anchored to the vehicle." Slide 9-3: "belt deflection is defined as the
 # difference between stretched belt length and the length of the taut, but unstretched, webbing",
 # $\delta = \ell(t) - \ell_0$, with the initial slack $\Delta$ and an out-of-plane component
-# "determined for the initial out-of-plane length" so that $\ell(t)$ is the in-plane distance from
-# anchor to attachment point plus that constant. Slide 9-6: the switch on card 102 is 1 for the
-# lap belt only, 2 for lap belt and harness, 3 for the advanced system of seven segments, slip
-# rings and inertia reels.
+# "determined for the initial out-of-plane length", so that $\ell(t)$ is the in-plane distance
+# from anchor to attachment point plus that constant:
+# $\delta(t) = d(t) - d(0) - \Delta$. A negative slack is a pretension.
 #
 # Example 2 (slides 13-22, 13-23) adds a force-limiting torso harness to Example 1: "in order to
 # effectively eliminate the lap belt, a belt material named NO STRENGTH is defined ... The torso
@@ -43,7 +39,7 @@
 # on Cards 701 and 702."
 
 # %%
-import math
+import copy
 import warnings
 from pathlib import Path
 
@@ -54,12 +50,11 @@ import pandas as pd
 from IPython.display import display
 
 import mvma2d
-from mvma2d.core import linkage as cl
 from mvma2d.core import materials as cm
 from mvma2d.deck.model import BODY_NAMES
-from mvma2d.pack import pack_materials
+from mvma2d.pack import belt_routes, pack, vehicle_at
 from mvma2d.plot import stick
-from mvma2d.plot.printer_plot import deck_geometry
+from mvma2d.plot.belts import plot_belts
 
 ROOT = next(p for p in [Path.cwd(), *Path.cwd().parents] if (p / "decks").is_dir())
 REFERENCE = ROOT / "validation" / "reference"  # the tutorial's printed tables as CSV
@@ -67,7 +62,7 @@ IN, LB = 0.0254, 4.4482216152605      # m per in, N per lb
 warnings.simplefilter("ignore", mvma2d.DeckWarning)
 deck = mvma2d.load_deck(ROOT / "decks" / "tutorial_example_2.dat")
 belts = deck.three_belt
-print(f"card 102 field 1 (belt system) = {deck.controls.belt_system}; advanced belt system: {deck.advanced_belt}")
+print(f"card 102 field 1 (belt system) = {deck.controls.belt_system}")
 display(pd.DataFrame({
     "webbing": [belts.lap_webbing, belts.upper_webbing, belts.lower_webbing],
     "attached to": ["lower torso", "upper torso", BODY_NAMES[belts.lower_link - 1].replace("_", " ")],
@@ -79,160 +74,139 @@ display(pd.DataFrame({
     index=["lap belt", "upper harness", "lower harness"]))
 
 # %% [markdown]
-# The lap belt is made of NO STRENGTH webbing (a zero loading curve) with both anchors left at
-# the vehicle origin: it is there only because the three-belt submodel must have one. Both harness
-# straps attach to the upper torso (card 702 field 7 is 2).
-#
-# ## What `simulate` does with Example 2
-
-# %%
-with warnings.catch_warnings(record=True) as caught:
-    warnings.simplefilter("always")
-    result = mvma2d.simulate(deck)
-print("\n".join(str(w.message) for w in caught if "belt" in str(w.message)))
-example1 = mvma2d.simulate(mvma2d.load_deck(ROOT / "decks" / "tutorial_example_1.dat"))
-print("largest difference of any coordinate from Example 1's run:",
-      np.abs(result.histories["q"] - example1.histories["q"]).max())
-
-# %% [markdown]
-# Without belts Example 2 is Example 1 (same occupant, posture, interior and pulse), to the last
-# digit.
+# The lap belt is NO STRENGTH webbing (a zero loading curve) with both anchors at the vehicle
+# origin: it is there because the three-belt system must have one. Both harness straps attach to
+# the upper torso (card 702 field 7 is 2).
 #
 # ## The harness at time zero
 #
 # Slide 9-4: "The three belt attachment points are defined relative to body joints by $\xi$-$\zeta$
-# coordinates." We read the harness points from the lower neck joint along the upper torso's axes
-# (x toward the feet, as the link frames of mvma2d): with that reading the upper strap's in-plane
-# length is just under its 15.13 in of webbing, and its heading is the printed one (below).
+# coordinates." mvma2d measures them from the link's upper joint (the lower neck joint for the
+# upper torso), $\xi$ toward the feet and $\zeta$ toward the back. `belt_routes` routes each belt
+# for a posture: the printed heading of the upper strap at 0 ms, -26.485°, and its 5.009 lb
+# pretension come out to the last digit.
 
 # %%
-assert belts.lower_link == 2, "this notebook draws straps on the upper torso only"
-GEO = deck_geometry(deck)
-THETA = math.radians(deck.initial.angles[1])           # upper torso angle at time zero
-SIGN = cl.AXIS_SIGN[1]
-
-
-def on_upper_torso(xi, zeta):
-    """A point given from the lower neck joint along the upper torso's axes, in vehicle coordinates."""
-    along = np.array([math.cos(THETA), -math.sin(THETA)])
-    across = np.array([math.sin(THETA), math.cos(THETA)])
-    return GEO.points[cl.J_LOWER_NECK] + SIGN * (xi * along + zeta * across)
-
-
-STRAPS = {"upper harness": (on_upper_torso(*belts.upper_attachment), np.array(deck.belt_anchors[4:6]),
-                            belts.upper_length, belts.upper_webbing),
-          "lower harness": (on_upper_torso(*belts.lower_attachment), np.array(deck.belt_anchors[6:8]),
-                            belts.lower_length, belts.lower_webbing)}
-webbing = pack_materials(deck, "webbing")
-
-
-def tension(name, deflection):
-    """Static loading tension [lb] of a webbing at a deflection [in] (Module 6 kernels, virgin webbing)."""
-    args = (webbing.materials, webbing.rows[name], webbing.curves, webbing.points)
-    return cm.material_force(*args, deflection * IN, np.zeros((1, cm.N_MATERIAL_STATE)), 0) / LB
-
-
-def slope(point, anchor):
-    """The strap line's angle from the vehicle x-axis [deg], counterclockwise as the tutorial draws
-    angles (z is down), folded into (-90, 90]."""
-    angle = (math.degrees(math.atan2(-(anchor[1] - point[1]), anchor[0] - point[0])) + 90.0) % 180.0 - 90.0
-    return 90.0 if angle == -90.0 else angle
-
-
-rows = {}
-for strap, (point, anchor, length, material) in STRAPS.items():
-    slack = belts.upper_slack if strap == "upper harness" else belts.lower_slack
-    in_plane = float(np.hypot(*(anchor - point)))
-    rows[strap] = {"in-plane length [in]": in_plane, "out-of-plane part [in]": length - slack - in_plane,
-                   "initial deflection [in]": -slack, "initial tension [lb]": tension(material, -slack),
-                   "slope [deg]": slope(point, anchor)}
-display(pd.DataFrame(rows).T.round(4))
+model = pack(deck)
+vehicle0 = vehicle_at(model.vehicle, model.time, np.array([model.time.start]))[0]
+routes = belt_routes(model.belts, model.linkage, model.q0, vehicle0)
+display(pd.DataFrame({r.name: {"in-plane length [in]": r.in_plane / IN, "out-of-plane part [in]": r.out_of_plane / IN,
+                               "elongation [in]": r.elongation / IN} for r in routes}).T.round(4))
+belted = mvma2d.simulate(deck)
+pages = belted.belts()
+display(pages[pages["time [ms]"] == 0].set_index("belt").iloc[:, 1:].round(4))
 
 # %% [markdown]
-# Figure 13-33's first row for the upper torso belt prints a tension of 5.009 lb and a resultant
-# heading of -26.485°: the SBELT1 curve at the 0.00178 in of pretension, and the slope of the strap
-# from the attachment point up and back to anchor A3 (decks/README.md).
-
-# %%
-fig, ax = plt.subplots(figsize=(6.5, 5))
-stick.draw_posture(ax, GEO, title="Example 2 at time zero with its torso harness")
-for strap, (point, anchor, *_rest) in STRAPS.items():
-    ax.plot(*np.array([point, anchor]).T, "-", color="tab:green", lw=2.5)
-    ax.plot(*anchor, "s", color="tab:green")
-    ax.annotate(f"{strap} anchor", anchor, fontsize=8, xytext=(4, -8), textcoords="offset points")
-ax.set_xlim(-3, 56);
-
-# %% [markdown]
-# ## The force-limiting webbing
+# ## Belted against unbelted: Example 2 against Example 1
 #
-# Cards 704-708 define the webbing materials like any Module 6 material (slide 9-5). SBELT1, the
-# upper strap's loading curve, rises steeply to 1500 lb at 0.533 in and then only to 2000 lb at
-# 9.91 in: the force limiter. Figure 13-33 (the reference CSV) prints the upper belt's deflection
-# and tension every 5 ms of the original program's run. Driving mvma2d's webbing material with
-# those printed deflections shows the loading rows on SBELT1 and the unloading from the turnaround
-# near 2.95 in on the curve built from GBELT1's G- and R-ratios (slide 6-1-9).
+# The two decks differ only in the belts: the same occupant, posture, interior and 30 mph pulse.
+
+# %%
+unbelted = mvma2d.simulate(mvma2d.load_deck(ROOT / "decks" / "tutorial_example_1.dat"))
+
+
+def injury(result):
+    t = result.table(8).set_index("measure")["value"]
+    return {"head HIC": t["head HIC"], "head HIC15": t["head HIC15"], "chest 3 ms [g]": t["chest 3 ms clip [g]"]}
+
+
+display(pd.DataFrame({"Example 1, unbelted": injury(unbelted), "Example 2, force-limited harness": injury(belted)}).round(1))
+fig, axes = plt.subplots(1, 2, figsize=(11, 3.6), sharey=True)
+for ax, (name, r) in zip(axes, (("head", 46), ("chest", 47))):
+    for label, result in (("Example 1, unbelted", unbelted), ("Example 2, belted", belted)):
+        t = result.table(r)
+        col = next(c for c in t.columns if "resultant acceleration" in c)
+        ax.plot(t["time [ms]"], t[col], label=label)
+    ax.set(title=f"{name} resultant acceleration", xlabel="time [ms]", ylabel=col.split("[")[-1].rstrip("]"))
+axes[0].legend();
+stick.frame_sequence(belted, [0, 40, 80, 120], size=3.0);
+
+# %% [markdown]
+# ## Figure 13-33: the simulated upper belt beside the printed one
+#
+# The printed points are the reference CSV, as printed. The force limiter (SBELT1 rises to 1500 lb
+# at 0.533 in, then only to 2000 lb at 9.91 in) holds the tension near 1500-1600 lb whatever the
+# occupant does, so the peak tension is what the simulation must get right, and does (1584 lb
+# against 1621). The elongation depends on how far the occupant travels forward, which the
+# reconstructed knee bar and seat limit sooner than the original's (decks/README.md): 2.2 in
+# against 2.9.
 
 # %%
 printed = pd.read_csv(REFERENCE / "example2_upper_torso_belt.csv")
-args = (webbing.materials, webbing.rows[belts.upper_webbing], webbing.curves, webbing.points)
-state = np.zeros((1, cm.N_MATERIAL_STATE))
-replay = []
-for d in printed["deflection_in"]:
-    replay.append(cm.material_force(*args, d * IN, state, 0) / LB)
-    cm.material_update(*args, d * IN, state, 0)
-printed["mvma2d webbing model [lb]"] = replay
-
-fig, ax = plt.subplots(figsize=(7, 4))
-for name in (belts.upper_webbing, belts.lower_webbing):
-    points = np.array(deck.curves[deck.materials[name].static_curve].points)
-    ax.plot(*points.T, "-", label=f"{name} loading curve ({deck.materials[name].static_curve})")
-ax.plot(printed["deflection_in"], printed["unadjusted_tension_lb"], "ko", ms=4, label="Figure 13-33, printed")
-ax.plot(printed["deflection_in"], printed["mvma2d webbing model [lb]"], "r.-", label="webbing model on the printed deflections")
-ax.set(xlim=(0, 4), ylim=(0, 2200), xlabel="deflection [in]", ylabel="tension [lb]")
-ax.legend(fontsize=8)
-display(printed[["time_ms", "deflection_in", "unadjusted_tension_lb", "mvma2d webbing model [lb]"]]
-        .iloc[:22].round(3).set_index("time_ms"))
+plot_belts(belted, printed=printed, printed_label="Figure 13-33");
 
 # %% [markdown]
-# The loading rows lie on SBELT1 within a few percent (at 0 ms the printed 0.002 in is the
-# 0.00178 in pretension rounded, hence 5.6 lb instead of 5.009), except at 20 ms (0.340 in printed with
-# 857.8 lb, which SBELT1 puts at 957 lb: one of the two printed numbers is probably misread). On
-# unloading both reach zero tension near 2.0 in, the permanent set of GBELT1 at that turnaround;
-# between 80 and 100 ms the printed tension is 50 to 110 lb above the model's curve, and at 80 ms
-# it already falls while the printed deflection still grows. What the original did there (its
-# unloading curve, or a rate or timing effect between the printed rows) the tutorial does not say.
-#
-# ## Try it: the harness pretension
-#
-# `show(upper_slack)` changes the upper strap's initial slack (card 701 field 4). It draws the arc
-# the attachment point must reach before the strap carries load (radius: the in-plane length plus
-# the slack, slide 9-3's definitions), and returns the initial deflection and tension on SBELT1.
-# A negative slack is a pretension.
+# The webbing law alone, fed the printed elongations (with the four misread digits of
+# decks/README.md corrected and the turnaround at 2.893 in that the printed absorbed energy
+# 3428.47 in-lb implies), reproduces the printed tensions on the loading and unloading branches:
 
 # %%
-def show(upper_slack=-0.00178):
-    """Upper harness with this initial slack [in]: its engagement arc and initial tension [lb]."""
-    point, anchor, length, material = STRAPS["upper harness"]
-    in_plane = float(np.hypot(*(anchor - point)))
-    radius = in_plane + upper_slack                   # taut when |attachment - anchor| reaches this
-    fig, ax = plt.subplots(figsize=(5, 4.5))
-    stick.draw_posture(ax, GEO, title=f"upper harness slack {upper_slack:g} in", limits=((-2, 26), (-40, -12)))
-    ax.plot(*np.array([point, anchor]).T, "-", color="tab:green", lw=2.5)
-    a = np.linspace(-1.2, 0.4, 100)
-    ax.plot(anchor[0] + radius * np.cos(a), anchor[1] - radius * np.sin(a), ":", color="tab:green")
-    return {"initial deflection [in]": -upper_slack, "initial tension [lb]": round(tension(material, -upper_slack), 3),
-            "attachment travel before load [in]": max(upper_slack, 0.0)}
+webbing = model.belts.webbing
+args = (webbing.materials, webbing.rows[belts.upper_webbing], webbing.curves, webbing.points)
+state = np.zeros((1, cm.N_MATERIAL_STATE))
+corrected = printed["deflection_in"].copy()
+corrected[printed.time_ms.isin([0.0, 30.0, 50.0, 80.0, 130.0])] = [0.00178, 0.467, 0.954, 2.847, 0.887]
+replay = []
+for t, d in zip(printed.time_ms, corrected):
+    if t == 75.0:
+        cm.material_update(*args, 2.89328 * IN, state, 0)
+    cm.material_update(*args, d * IN, state, 0)
+    replay.append(cm.material_force(*args, d * IN, state, 0) / LB)
+printed["webbing law [lb]"] = replay
+fig, ax = plt.subplots(figsize=(7, 4))
+points = np.array(deck.curves[deck.materials[belts.upper_webbing].static_curve].points)
+ax.plot(*points.T, "-", color="0.6", label="SBELT1 loading curve")
+ax.plot(corrected, printed["unadjusted_tension_lb"], "ko", ms=4, label="Figure 13-33")
+ax.plot(corrected, printed["webbing law [lb]"], "r.-", label="webbing law on the printed elongations")
+ax.set(xlim=(0, 3.2), ylim=(0, 1800), xlabel="elongation [in]", ylabel="tension [lb]")
+ax.legend(fontsize=8)
+print(f"absorbed energy after the turnaround: {cm.absorbed_energy(state, 0) / (LB * IN):.2f} in-lb "
+      f"(printed at 75 ms: {printed.absorbed_energy_ft_lb[15]:.2f}, labelled FT-LBS)")
 
-
-display(widgets.interactive(show, upper_slack=widgets.FloatSlider(value=-0.00178, min=-0.2, max=1.0, step=0.01,
-                                                                  readout_format=".3f", continuous_update=False,
-                                                                  description="slack [in]")))
+# %% [markdown]
+# ## Try it: the force limiter
+#
+# `limiter(level)` moves SBELT1's plateau (1500 lb at 0.533 in to 2000 lb at 9.91 in) to start at
+# `level` instead, keeping its 500 lb rise, runs Example 2 again, and returns the peak belt
+# tension, the largest elongation, the chest and head responses. A lower limiter lets the chest
+# travel further and lowers its acceleration, until the webbing runs out of stroke: past 9.91 in
+# SBELT1 stiffens (5300 lb at 11.28 in), and at 600 lb the belt bottoms out near 90 ms with a
+# late spike of chest acceleration (51 g over 3 ms, against 34.5 g at 1500 lb). A stiff limiter
+# (2500 lb) stops the chest in half the stroke, at 43 g.
 
 # %%
-given, tighter, loose = show(-0.00178), show(-0.1), show(0.5)
-print("Example 2:", given)
-print("slack -0.1 in:", tighter)
-print("slack +0.5 in:", loose)
-assert abs(given["initial tension [lb]"] - 5.009) < 0.01          # Figure 13-33, 0 ms
-assert abs(tighter["initial tension [lb]"] - 1500 / 0.533 * 0.1) < 0.5
-assert loose["initial tension [lb]"] == 0.0
+def limiter(level=1500.0):
+    """Example 2 with the upper harness's limiter at ``level`` [lb]: its responses."""
+    d = copy.deepcopy(deck)
+    curve = d.curves[d.materials[belts.upper_webbing].static_curve]
+    first = level / (1500.0 / 0.533)                            # keep SBELT1's first slope
+    curve.points[1] = [first, level]
+    curve.points[2] = [9.91, level + 500.0]
+    d.three_belt.upper_slack = -5.0 / (1500.0 / 0.533)          # the 5 lb pretension
+    r = mvma2d.simulate(d)
+    up = r.belts().query("belt == 'upper torso belt'")
+    out = {"limiter [lb]": level, "peak tension [lb]": round(float(up["resultant force [lb]"].max()), 1),
+           "largest elongation [in]": round(float(up["deflection [in]"].max()), 3),
+           **{k: round(float(v), 1) for k, v in injury(r).items()}}
+    fig, ax = plt.subplots(figsize=(6, 3))
+    t = r.table(47)
+    col = next(c for c in t.columns if "resultant acceleration" in c)
+    ax.plot(t["time [ms]"], t[col], label=f"limiter {level:.0f} lb")
+    t1 = belted.table(47)
+    ax.plot(t1["time [ms]"], t1[col], "--", color="0.5", label="Example 2 as printed (1500 lb)")
+    ax.set(title="chest resultant acceleration", xlabel="time [ms]", ylabel=col.split("[")[-1].rstrip("]"))
+    ax.legend()
+    plt.show()
+    print(out)
+    return out
+
+
+display(widgets.interactive(limiter, level=widgets.FloatSlider(value=1500.0, min=600.0, max=3000.0, step=100.0,
+                                                               continuous_update=False, description="limiter [lb]")))
+
+# %%
+sweep = pd.DataFrame([limiter(level) for level in (900.0, 1500.0, 2500.0)]).set_index("limiter [lb]")
+display(sweep)
+assert sweep["peak tension [lb]"].is_monotonic_increasing
+assert sweep["largest elongation [in]"].is_monotonic_decreasing
+assert abs(sweep.loc[1500.0, "peak tension [lb]"] - 1584.1) < 1.0      # Example 2 itself

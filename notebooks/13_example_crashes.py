@@ -219,12 +219,21 @@ print(found.report())
 #
 # Slide 13-22: Example 2 "uses the same occupant description data subset and the occupant is
 # positioned within the vehicle in an identical manner ... The primary difference ... is that ...
-# the occupant in Example 2 is additionally restrained by a torso harness." mvma2d reads the
-# harness but does not simulate belts yet (notebook 09), so its Example 2 run is Example 1's:
+# the occupant in Example 2 is additionally restrained by a torso harness": two straps of
+# force-limiting webbing from anchors behind the shoulder and at the buckle to the chest, each
+# pretensioned to 5 lb (notebook 09 takes them apart). The harness holds the torso back, the
+# knee bar and the legs take the rest:
 
 # %%
-with warnings.catch_warnings(record=True) as caught:
-    warnings.simplefilter("always")
-    second = mvma2d.simulate(mvma2d.load_deck(ROOT / "decks" / "tutorial_example_2.dat"))
-print([str(w.message) for w in caught if "belts" in str(w.message)])
-print("largest difference from Example 1:", np.abs(second.histories["q"] - result.histories["q"]).max())
+second = mvma2d.simulate(mvma2d.load_deck(ROOT / "decks" / "tutorial_example_2.dat"))
+pages = second.belts()
+peaks = pages.groupby("belt", sort=False)["resultant force [lb]"].max()
+measures = {}
+for label, run in (("Example 1", result), ("Example 2", second)):
+    t = run.table(8).set_index("measure")["value"]
+    measures[label] = {"head HIC": t["head HIC"], "chest 3 ms clip [g]": t["chest 3 ms clip [g]"],
+                       "head forward travel in the vehicle [in]": run.table(46)["head x [in]"].max()
+                       - run.table(46)["head x [in]"].iloc[0]}
+display(pd.DataFrame(measures).round(1))
+print("peak belt tensions [lb]:", peaks.round(0).to_dict())
+fig = stick.frame_sequence(second, [0, 40, 80, 120], ncols=4, size=3.4)

@@ -31,7 +31,6 @@
 # of the validation tests (`tests/validation/`), imported from them where they are constants.
 
 # %%
-import math
 import re
 import sys
 import warnings
@@ -45,10 +44,8 @@ from IPython.display import display
 
 import mvma2d
 from mvma2d.core import layout as L
-from mvma2d.core import linkage as cl
 from mvma2d.core import materials as cm
-from mvma2d.pack import pack_materials
-from mvma2d.plot.printer_plot import deck_geometry, printer_plot
+from mvma2d.plot.printer_plot import printer_plot
 from mvma2d.results.vehicle import crash_pulse
 
 ROOT = next(p for p in [Path.cwd(), *Path.cwd().parents] if (p / "decks").is_dir())
@@ -56,6 +53,7 @@ sys.path.insert(0, str(ROOT))
 from tests.conftest import REFERENCE  # noqa: E402
 from tests.validation import test_figure_13_18_vehicle_response as t1318  # noqa: E402
 from tests.validation import test_figure_13_22_hip_cushion_contact as t1322  # noqa: E402
+from tests.validation import test_figure_13_33_upper_torso_belt as t1333  # noqa: E402
 from tests.validation.test_slide_13_6_crash_pulse import SLIDE_13_6  # noqa: E402
 
 LB, IN = 4.4482216152605, 0.0254
@@ -184,50 +182,60 @@ display(ratio.round(3))
 # %% [markdown]
 # ## Figure 13-33: Example 2's upper torso belt
 #
-# mvma2d does not simulate belts yet (notebook 09), so this table cannot be compared with a run.
-# What can be: the first row, which depends only on the deck (the pretension on the webbing curve
-# and the strap's geometry at time zero), and the webbing material model driven by the printed
-# deflections (loading rows).
+# Example 2 runs belted. Three comparisons, as `tests/validation/test_figure_13_33_upper_torso_belt.py`
+# makes them: the first row, which depends only on the deck (the pretension on the webbing curve
+# and the strap's geometry at time zero), to the last printed digit; the webbing law fed the
+# printed elongations (the four misread digits corrected, the turnaround where the printed
+# absorbed energy puts it); and the simulated belt against the printed events, in bands, since
+# the interior it depends on is reconstructed.
 
 # %%
 example2 = mvma2d.load_deck(ROOT / "decks" / "tutorial_example_2.dat")
 belt = pd.read_csv(REFERENCE / "example2_upper_torso_belt.csv").set_index("time_ms")
-harness = example2.three_belt
-webbing = pack_materials(example2, "webbing")
-args = (webbing.materials, webbing.rows[harness.upper_webbing], webbing.curves, webbing.points)
-initial = cm.material_force(*args, -harness.upper_slack * IN, np.zeros((1, cm.N_MATERIAL_STATE)), 0) / LB
-geo = deck_geometry(example2)
-theta = math.radians(example2.initial.angles[1])
-xi, zeta = harness.upper_attachment
-point = geo.points[cl.J_LOWER_NECK] + cl.AXIS_SIGN[1] * (
-    xi * np.array([math.cos(theta), -math.sin(theta)]) + zeta * np.array([math.sin(theta), math.cos(theta)]))
-anchor = np.array(example2.belt_anchors[4:6])
-slope = (math.degrees(math.atan2(-(anchor[1] - point[1]), anchor[0] - point[0])) + 90.0) % 180.0 - 90.0
+run2 = mvma2d.simulate(example2)
+pages = run2.belts()
+upper = pages[pages.belt == "upper torso belt"].set_index("time [ms]")
+first = upper.loc[0.0]
+rows = [{"quantity": "initial tension [lb]", "printed": belt.loc[0.0, "unadjusted_tension_lb"],
+         "mvma2d": first["resultant force [lb]"], "tolerance": 0.001},
+        {"quantity": "initial heading [deg]", "printed": belt.loc[0.0, "resultant_heading_deg"],
+         "mvma2d": first["resultant heading [deg]"], "tolerance": 0.001}]
+webbing = run2.model.belts.webbing
+args = (webbing.materials, webbing.rows[example2.three_belt.upper_webbing], webbing.curves, webbing.points)
 state, replay = np.zeros((1, cm.N_MATERIAL_STATE)), []
-for d in belt.deflection_in:
-    replay.append(cm.material_force(*args, d * IN, state, 0) / LB)
+corrected = belt.deflection_in.copy()
+for t, (_, now) in t1333.CORRECTED_DEFLECTION.items():
+    corrected[t] = now
+for t, d in corrected.items():
+    if t == 75.0:
+        cm.material_update(*args, t1333.TURNAROUND * IN, state, 0)
     cm.material_update(*args, d * IN, state, 0)
-belt["webbing model [lb]"] = replay
-loading = belt.loc[5.0:70.0]
-rel = ((loading["webbing model [lb]"] - loading.unadjusted_tension_lb) / loading.unadjusted_tension_lb).abs()
-rows = [{"quantity": "initial tension [lb]", "printed": belt.loc[0.0, "unadjusted_tension_lb"], "mvma2d": initial},
-        {"quantity": "initial heading [deg]", "printed": belt.loc[0.0, "resultant_heading_deg"], "mvma2d": slope}]
-for r in rows:   # printed to three decimals: one unit in the last place
-    r["difference"], r["tolerance"] = r["mvma2d"] - r["printed"], 0.001
+    replay.append(cm.material_force(*args, d * IN, state, 0) / LB)
+belt["webbing law [lb]"] = replay
+rows.append({"quantity": "absorbed energy after the turnaround [in-lb]", "printed": belt.loc[75.0, "absorbed_energy_ft_lb"],
+             "mvma2d": cm.absorbed_energy(state, 0) / (LB * IN), "tolerance": 0.5})
+rows.append({"quantity": "peak tension, simulated [lb]", "printed": belt.unadjusted_tension_lb.max(),
+             "mvma2d": upper["resultant force [lb]"].max(), "tolerance": 60.0})
+for r in rows:
+    r["difference"] = r["mvma2d"] - r["printed"]
     r["within"] = abs(r["difference"]) <= r["tolerance"]
 display(pd.DataFrame(rows).set_index("quantity").round(4))
-print(f"loading rows 5-70 ms, webbing model against the printed tension: median |difference| {rel.median():.1%}, "
-      f"largest {rel.max():.1%} at {rel.idxmax():g} ms")
-summary += [{"figure": "13-33 (0 ms, from the deck)", "quantity": r["quantity"],
-             "largest |difference|": abs(r["difference"]), "tolerance": r["tolerance"], "within": r["within"]}
-            for r in rows]
+summary += [{"figure": "13-33", "quantity": r["quantity"], "largest |difference|": abs(r["difference"]),
+             "tolerance": r["tolerance"], "within": r["within"]} for r in rows]
 
 # %%
 fig, ax = plt.subplots(figsize=(7, 3.5))
 ax.plot(belt.index, belt.unadjusted_tension_lb, "ko", ms=3, label="Figure 13-33, printed")
-ax.plot(belt.index, belt["webbing model [lb]"], label="webbing model on the printed deflections")
+ax.plot(belt.index, belt["webbing law [lb]"], "x", color="tab:red", label="webbing law on the printed elongations")
+ax.plot(upper.index, upper["resultant force [lb]"], label="mvma2d, simulated")
 ax.set(xlim=(0, 150), xlabel="time [ms]", ylabel="upper torso belt tension [lb]")
 ax.legend();
+
+# %% [markdown]
+# The simulated belt reaches the limiter at 35 ms (printed: between 35 and 40), peaks at 1584 lb
+# against 1621 and goes slack at 100 ms (printed 105). It stretches less (2.2 in against 2.9):
+# the reconstructed knee bar and seat hold the occupant back sooner than the original interior
+# did, the difference Example 1 shows against Figure 13-22 after 30 ms.
 
 # %% [markdown]
 # The largest loading difference is the 20 ms row, whose printed deflection and tension disagree
