@@ -118,7 +118,7 @@ for ax, (name, r) in zip(axes, (("head", 46), ("chest", 47))):
         col = next(c for c in t.columns if "resultant acceleration" in c)
         ax.plot(t["time [ms]"], t[col], label=label)
     ax.set(title=f"{name} resultant acceleration", xlabel="time [ms]", ylabel=col.split("[")[-1].rstrip("]"))
-axes[0].legend();
+axes[0].legend()
 stick.frame_sequence(belted, [0, 40, 80, 120], size=3.0);
 
 # %% [markdown]

@@ -99,7 +99,7 @@ def test_the_belt_rows_are_the_belt_forces_at_their_routes(belted):
             force = rows[k, row, [L.AP_FX, L.AP_FZ]]
             toward = route.points[0] - route.points[1]
             assert np.linalg.norm(force) > 1000 * 4.448                # the limiter's 1500 lb
-            assert np.cross(force, toward) == pytest.approx(0.0, abs=1e-9 * np.linalg.norm(force))
+            assert force[0] * toward[1] - force[1] * toward[0] == pytest.approx(0.0, abs=1e-9 * np.linalg.norm(force))
             assert force @ toward > 0                                  # it pulls toward the anchor
 
 

@@ -118,3 +118,16 @@ def test_a_belt_shorter_than_its_in_plane_length_is_a_deck_error():
     (issue,) = info.value.issues
     assert (issue.card, issue.field) == (701, 3)
     assert str(issue).count("upper torso belt") == 1 and "15.04 in" in str(issue) and "14 in" in str(issue)
+
+
+def test_a_belt_without_length_is_a_deck_error():
+    import pytest
+
+    import mvma2d
+    from tests.conftest import DECKS
+
+    deck = mvma2d.load_deck(DECKS / "tutorial_example_2.dat")
+    deck.three_belt.lower_length = 0.0
+    with pytest.raises(mvma2d.DeckError, match="lower torso belt: its unstretched length") as info:
+        mvma2d.simulate(deck)
+    assert [(i.card, i.field) for i in info.value.issues] == [(702, 5)]

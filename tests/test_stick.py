@@ -84,3 +84,26 @@ def test_animation_has_a_frame_per_output_time_and_writes_html_and_gif(example_1
 
     with Image.open(path) as gif:
         assert gif.n_frames == 3
+
+
+def test_belts_are_drawn_from_their_anchors_to_their_attachments():
+    """Example 2 at time zero: the upper harness from anchor A3 (0, -33.52) to the attachment the
+    printed heading -26.485 deg confirms (13.4645, -26.8113 in, SPEC BLT-G2), in the stick
+    figure (green) and the printer plot ('=')."""
+    import matplotlib.pyplot as plt
+
+    from mvma2d.plot.printer_plot import deck_geometry, printer_plot_deck
+
+    deck = mvma2d.load_deck(DECKS / "tutorial_example_2.dat")
+    geo = deck_geometry(deck)
+    belts = dict(geo.belts)
+    assert list(belts) == ["lap belt", "upper torso belt", "lower torso belt"]
+    np.testing.assert_allclose(belts["upper torso belt"], [[0.0, -33.52], [13.4645, -26.8113]], atol=1e-4)
+    assert belts["lap belt"].shape == (3, 2)      # A1, the lower torso point, A2
+    fig, ax = plt.subplots()
+    mvma2d.plot.stick.draw_posture(ax, geo)
+    green = [line for line in ax.lines if line.get_color() == "tab:green"]
+    assert len(green) == 3
+    np.testing.assert_allclose(np.column_stack(green[1].get_data()), belts["upper torso belt"])
+    plt.close(fig)
+    assert printer_plot_deck(deck).count("=") > 20

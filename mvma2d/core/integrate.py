@@ -17,8 +17,8 @@ velocity relative to the vehicle as ``J_p u``. With ``T_rel = u' M u / 2``,
     dT_rel/dt = Q' u - sum_p m_p a_v(r_p) . J_p u - alpha sum_b I_b u_b
 
 ``Q' u`` splits into the power of gravity, of each joint, muscle, the neck,
-the shoulder, the head force and each contact (normal, friction and moving
-region parts); the last two terms are the inertial load, the vehicle's work.
+the shoulder, the head force, each belt and each contact (normal, friction
+and moving region parts); the last two terms are the inertial load, the vehicle's work.
 The residual ``T_rel(t) - T_rel(0) - sum W(t)`` is then what the step lost
 or made (:mod:`mvma2d.results.energy`). Path-dependent state
 (joint-stop and shoulder maxima, muscle dampers) is frozen during a step and

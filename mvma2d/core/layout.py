@@ -149,7 +149,7 @@ N_BELT = 3
  BT_MATERIAL,            # row of the webbing material arrays
  BT_BREAKING,            # breaking force [N]; 0: never breaks
  BT_FAILURE_DURATION,    # time over which a broken belt's tension falls to zero [s]
- BT_APPLIED,             # its row of the applied force record
+ BT_APPLIED,             # its row of the applied force record (set by mvma2d.pack.Model.submodels)
  ), N_BELT_PARAM = blocks(1, 1, 1, 1, 1, 2, 2, 1, 1, 1, 1, 1, 1, 1, 1, 1)
 BS_BROKEN = 0            # time the belt broke [s]; -1: intact
 N_BELT_STATE = 1

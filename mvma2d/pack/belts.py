@@ -46,12 +46,11 @@ class BeltModel:
         return [b for b in range(L.N_BELT) if self.params[b, L.BT_ON] != 0.0]
 
 
-def belt_model(deck: Deck, q0: np.ndarray, linkage: np.ndarray, vehicle0: np.ndarray,
-               applied_start: int) -> BeltModel:
+def belt_model(deck: Deck, q0: np.ndarray, linkage: np.ndarray, vehicle0: np.ndarray) -> BeltModel:
     """Pack the three-belt system (card 102 field 1 = 1: the lap belt; 2: with the harness).
 
-    ``vehicle0`` is the vehicle motion at the start time (``core.vehicle`` columns),
-    ``applied_start`` the first row of the applied force record the belts are given.
+    ``vehicle0`` is the vehicle motion at the start time (``core.vehicle`` columns). The belts'
+    rows of the applied force record (``BT_APPLIED``) are set by ``Model.submodels``.
     """
     params = np.zeros((L.N_BELT, L.N_BELT_PARAM))
     webbing = pack_materials(deck, "webbing")
@@ -76,7 +75,6 @@ def belt_model(deck: Deck, q0: np.ndarray, linkage: np.ndarray, vehicle0: np.nda
     cl.kinematics(linkage, q0, np.zeros(L.NQ), pos, jac, gam)
     r, J, g = np.empty(2), np.empty((2, L.NQ)), np.empty(2)
     vehicle = np.ascontiguousarray(vehicle0, dtype=np.float64).reshape(1, -1)
-    row = applied_start
     for b, (link, attachment, anchors, unstretched, slack, material, breaking) in belts.items():
         if b != L.BELT_LAP and switch == 1:
             continue
@@ -95,8 +93,6 @@ def belt_model(deck: Deck, q0: np.ndarray, linkage: np.ndarray, vehicle0: np.nda
         p[L.BT_MATERIAL] = webbing.rows.get(material, webbing.rows[""])
         p[L.BT_BREAKING] = breaking * force
         p[L.BT_FAILURE_DURATION] = tb.failure_duration * time
-        p[L.BT_APPLIED] = row
-        row += 1
         cl.point(int(p[L.BT_BASE]), int(p[L.BT_BODY]), p[L.BT_XI], p[L.BT_ZETA], q0, np.zeros(L.NQ), pos, jac,
                  gam, r, J, g)
         p[L.BT_DISTANCE0] = cb.belt_span(params, b, vehicle, 0, r[0], r[1])[0]
@@ -106,17 +102,22 @@ def belt_model(deck: Deck, q0: np.ndarray, linkage: np.ndarray, vehicle0: np.nda
 
 
 def belt_issues(deck: Deck, belts: BeltModel) -> list[DeckIssue]:
-    """Errors for a belt whose in-plane length at the start already exceeds its unstretched length
-    less its slack: its out-of-plane part would be negative (SPEC BLT-G4a)."""
+    """Errors for a belt without a positive unstretched length, or whose in-plane length at the start
+    already exceeds its unstretched length less its slack: its out-of-plane part would be negative
+    (SPEC BLT-G4a)."""
     system = deck.controls.units
     length = units.to_si("length", system)
     unit = units.label("length", system)
     issues = []
     for b in belts.active:
-        if belts.out_of_plane[b] >= -1e-9:
-            continue
         (card, f_length, f_slack), (attach_card, attach_field) = _CARDS[b]
         p = belts.params[b]
+        if p[L.BT_LENGTH] <= 0.0:
+            issues.append(DeckIssue(f"{BELT_NAMES[b]}: its unstretched length (card {card} field {f_length}) must be "
+                                    f"positive, got {p[L.BT_LENGTH] / length:.4g} {unit}", card=card, field=f_length))
+            continue
+        if belts.out_of_plane[b] >= -1e-9:
+            continue
         issues.append(DeckIssue(
             f"{BELT_NAMES[b]}: its unstretched length {p[L.BT_LENGTH] / length:.4g} {unit} (card {card} field "
             f"{f_length}) less its slack {p[L.BT_SLACK] / length:.4g} {unit} (field {f_slack}) is shorter than the "

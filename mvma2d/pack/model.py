@@ -82,9 +82,8 @@ class AppliedForces:
         return np.flatnonzero(self.body == body)
 
 
-def applied_forces(contacts: ContactModel, head_force: bool, belts: BeltModel | None = None) -> AppliedForces:
-    """The rows of the applied force record, in the order the submodels write them (the belts'
-    rows follow the others: ``belt_model`` numbers them from ``applied_forces(contacts, head_force).n``)."""
+def applied_forces(contacts: ContactModel, head_force: bool, belts: BeltModel) -> AppliedForces:
+    """The rows of the applied force record, in the order the submodels write them."""
     bodies = contacts.ellipses[:, L.CE_BODY].astype(np.int64)
     ellipse = [int(e) for e, _ in contacts.pairs]
     interaction = list(range(len(ellipse)))
@@ -102,7 +101,7 @@ def applied_forces(contacts: ContactModel, head_force: bool, belts: BeltModel | 
         ellipse.append(-1)
         interaction.append(-1)
         reaction.append(False)
-    for b in belts.active if belts is not None else []:
+    for b in belts.active:
         source.append(BELT_NAMES[b])
         body.append(int(belts.params[b, L.BT_BODY]))
         ellipse.append(-1)
@@ -168,6 +167,8 @@ class Model:
         layout, applied = self.layout, self.applied
         head_row = applied.source.index("head force") if "head force" in applied.source else 0
         b = self.belts
+        for belt in b.active:
+            b.params[belt, L.BT_APPLIED] = applied.source.index(BELT_NAMES[belt])
         return ci.Submodels(
             contacts=sm.Contacts(c.ellipses, c.segments, c.motion, c.motion_start, c.pairs, c.body_pairs,
                                  c.friction, c.materials, c.curves, c.points, c.controls,
@@ -439,7 +440,7 @@ def pack(deck: Deck) -> Model:
     forces.joints[:, L.J_THRESHOLD] = stable_friction_thresholds(linkage, forces.joints, q0, tc.step)
     vehicle0 = vehicle_at(vehicle, tc, np.array([tc.start]))[0]
     contacts = contact_model(deck, q0, linkage, vehicle0, math.hypot(vehicle.vx0, vehicle.vz0), tc.step)
-    belts = belt_model(deck, q0, linkage, vehicle0, applied_forces(contacts, forces.head[L.HF_ON] != 0.0).n)
+    belts = belt_model(deck, q0, linkage, vehicle0)
     return Model(gravity_si(deck), tc, vehicle, linkage, q0, qd0, forces, contacts, belts)
 
 
