@@ -23,7 +23,10 @@ C. The whole simulation, banded: the cabin interior, the knee bar and the seat o
    limiter makes the tension insensitive to it: any elongation from 0.533 to 3.5 in gives
    1500-1658 lb. The bands are the printed events widened by the difference the reconstructed
    interior makes (measured: plateau reached at 35 ms against 40, peak elongation 2.17 in at
-   80 ms against 2.89 at 70-75, slack at 100 ms against 105).
+   80 ms against 2.89 at 70-75, slack at 100 ms against 105). At the deck's 1 ms step: the peak
+   elongation is 1.99 in at 0.1 ms, half of the difference from the joint friction ramps, which
+   are widened to the step (decks/README.md; with the 1 ms ramps held, 0.25 and 0.1 ms give 2.09
+   in), half the 1 ms step's own error; the peak tension moves by 6 lb.
 """
 
 import numpy as np
@@ -34,7 +37,7 @@ import mvma2d
 from mvma2d.core import layout as L
 from mvma2d.core import materials as cmat
 from mvma2d.pack import pack
-from tests.conftest import DECKS
+from tests.conftest import DECKS, REFERENCE
 
 IN = 0.0254
 LB = 4.4482216152605
@@ -48,8 +51,6 @@ DAMAGED = {10.0: 0.011, 15.0: 0.025, 20.0: 0.12, 35.0: 0.007, 90.0: 0.05, 100.0:
 
 @pytest.fixture(scope="module")
 def printed():
-    from tests.conftest import REFERENCE
-
     return pd.read_csv(REFERENCE / "example2_upper_torso_belt.csv").set_index("time_ms")
 
 
