@@ -94,9 +94,10 @@ def test_webbing_in_strain_gives_the_same_belt_as_in_deflection(example_2):
 
 @pytest.fixture(scope="module")
 def lap_belted():
-    """Example 1 with a lap belt alone (card 102 field 1 = 1) of Example 2's webbing #2, anchored on
-    either side of the hip at the seat's level, 0.5 in slack; the lap point 2 in below the lower
-    spine joint along the lower torso."""
+    """Example 2 with its lap belt alone (card 102 field 1 = 1), of webbing #2 instead of NO
+    STRENGTH: Example 1's occupant with a lap belt. Its two anchors, seen from the side, near
+    (12, -1) in, below and behind the hip; 0.5 in slack; the lap point 6 in along the lower torso
+    from the lower spine joint."""
     deck = mvma2d.load_deck(DECKS / "tutorial_example_2.dat")
     deck.controls.belt_system = 1
     tb = deck.three_belt
