@@ -79,14 +79,19 @@ def cmd_run(args) -> int:
     return INTERRUPTED if interrupted else code
 
 
+#: the figures that draw the recorded run, left out when it recorded nothing
+RECORD_FIGURES = ("energy_account.png", "stick_figures.png", "animation.gif")
 #: files every run writes besides the category tables and figures
 FIXED_NAMES = ("energy_account.csv", "energy_account.png", "stick_figures.png", "45_printer_plots.txt",
                "printout.txt", "summary.txt", "result.npz")
 
 
 def output_names(result, gif: bool) -> list[str]:
-    """The files a run writes for this result."""
-    return _names(result.categories, gif, bool(result.model.belts.active) and 4 in result.categories)
+    """The files a run writes for this result (no figures of the run when it recorded nothing)."""
+    names = _names(result.categories, gif, bool(result.model.belts.active) and 4 in result.categories)
+    if len(result.time) == 0:
+        names = [n for n in names if n not in RECORD_FIGURES]
+    return names
 
 
 def possible_names(gif: bool) -> list[str]:
@@ -137,14 +142,14 @@ def _write_files(result, folder: Path, source, gif: bool) -> None:
         from mvma2d.plot.belts import FIGURE_NAME, plot_belts
 
         plot_belts(result).savefig(folder / FIGURE_NAME, dpi=100)
-    from mvma2d.plot.stick import frame_sequence
+    if len(result.time):
+        from mvma2d.plot.energy import plot_energy
+        from mvma2d.plot.stick import frame_sequence
 
-    times = result.time[np.linspace(0, len(result.time) - 1, 5).round().astype(int)] * 1e3
-    frame_sequence(result, list(times)).savefig(folder / "stick_figures.png", dpi=100)
-    from mvma2d.plot.energy import plot_energy
-
-    plot_energy(result).savefig(folder / "energy_account.png", dpi=100)
-    if gif:
+        times = result.time[np.linspace(0, len(result.time) - 1, 5).round().astype(int)] * 1e3
+        frame_sequence(result, list(times)).savefig(folder / "stick_figures.png", dpi=100)
+        plot_energy(result).savefig(folder / "energy_account.png", dpi=100)
+    if gif and len(result.time):
         from mvma2d.plot.stick import save_gif
 
         save_gif(result, folder / "animation.gif")

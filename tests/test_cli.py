@@ -165,3 +165,24 @@ def test_report_refuses_input_cards_and_names_bad_fields(tmp_path, capsys):
     full.write_text(open(EXAMPLE_1).read())
     assert main(["report", str(run / "result.npz"), "--output-deck", str(full), "--out", str(tmp_path / "r")]) == 1
     assert "holds cards 1000-1600 only" in capsys.readouterr().err
+
+
+def test_run_that_stops_at_its_first_step_writes_what_it_can(tmp_path, capsys):
+    """Nothing recorded (the occupant runs away at 0 ms): the deck's tables (categories 0 and 2),
+    the printout with the reasons, the initial posture's printer plot, an empty energy account,
+    the summary and the result; no figure of a run that has no rows, no traceback."""
+    import mvma2d
+
+    deck = mvma2d.load_deck(EXAMPLE_1)
+    deck.initial.angular_velocities[0] = 1.0e7      # deg/s: beyond the runaway limit at once
+    path = tmp_path / "runaway.toml"
+    mvma2d.save_deck(deck, path)
+    out = tmp_path / "out"
+    assert main(["run", str(path), "--out", str(out)]) == 1
+    said = capsys.readouterr()
+    assert "Traceback" not in said.err and "the solution has run away; at t = 0 ms" in said.err
+    written = sorted(p.name for p in out.iterdir() if not p.name.startswith("."))
+    assert written == sorted(["00_formatted_printout_of_input_quantities.csv", "02_real_line_region_parameters.csv",
+                              "45_printer_plots.txt", "energy_account.csv", "printout.txt", "result.npz",
+                              "summary.txt"])
+    assert "the run recorded nothing" in (out / "printout.txt").read_text()

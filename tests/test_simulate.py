@@ -131,3 +131,23 @@ def test_a_belt_without_length_is_a_deck_error():
     with pytest.raises(mvma2d.DeckError, match="lower torso belt: its unstretched length") as info:
         mvma2d.simulate(deck)
     assert [(i.card, i.field) for i in info.value.issues] == [(702, 5)]
+
+
+def test_a_run_that_stops_at_its_first_step_still_tabulates_what_it_can():
+    """A fuzzed deck found it: a run stopped before its first step was recorded has no rows, and
+    category 2 (the regions at the start time) read the first row of the record; it is the deck's."""
+    import pytest
+
+    import mvma2d
+    from tests.conftest import DECKS
+
+    deck = mvma2d.load_deck(DECKS / "tutorial_example_1.dat")
+    deck.initial.angular_velocities[0] = 1.0e7      # deg/s: beyond the runaway limit at once
+    with pytest.raises(mvma2d.SimulationError) as info:
+        _deck_warnings(deck)
+    result = info.value.result
+    assert len(result.time) == 0
+    regions = result.table(2)
+    assert len(regions) == 11 and regions["penetration limit [in]"].notna().any()   # Example 1's 11 segments
+    for n in result.categories:
+        result.table(n)

@@ -324,9 +324,12 @@ def plot_times(deck, end_ms: float | None = None) -> list[float]:
 
 
 def result_geometries(result, times_ms=None) -> list[Geometry]:
-    """Postures of a Result at the output times nearest ``times_ms`` (default :func:`plot_times`), at most 27."""
+    """Postures of a Result at the output times nearest ``times_ms`` (default :func:`plot_times`), at most 27;
+    the initial posture of the deck (:func:`deck_geometry`) when the run recorded nothing."""
     deck = result.deck
     t_ms = result.time * 1e3
+    if len(t_ms) == 0:
+        return [deck_geometry(deck)]
     if times_ms is None:
         times_ms = plot_times(deck, float(t_ms[-1]))
     model = pack(deck)

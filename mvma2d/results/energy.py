@@ -100,7 +100,7 @@ def kinetic_energies(linkage: np.ndarray, q: np.ndarray, qd: np.ndarray, vehicle
         rel[row] = 0.5 * u @ M @ u
         total[row] = 0.5 * qd[row] @ M @ qd[row]
         potential[row] = -linkage[L.P_GRAVITY] * masses @ pos[:, 1]  # z is down
-    return rel, total, potential - potential[0]
+    return rel, total, potential - (potential[0] if len(potential) else 0.0)
 
 
 def energy_account(result) -> EnergyAccount:
@@ -136,8 +136,9 @@ def energy_account(result) -> EnergyAccount:
             elements[f"{name} normal"] = normal
             elements[f"{name} friction"] = friction
             absorbed[f"{name} friction"] = friction
-    put_in = rel[0] + e[:, L.E_SUPPLIED]
-    residual = rel - rel[0] - sum(sources.values()) + sum(elements.values())
+    start = rel[0] if n else 0.0   # a run that stopped before its first output time recorded nothing
+    put_in = start + e[:, L.E_SUPPLIED]
+    residual = rel - start - sum(sources.values()) + sum(elements.values())
     return EnergyAccount(result.time[:n], rel, kinetic, potential, sources, elements, absorbed, put_in, residual)
 
 

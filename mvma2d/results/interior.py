@@ -10,6 +10,7 @@ import pandas as pd
 from mvma2d.core import contact as cc
 from mvma2d.core import layout as L
 from mvma2d.core import vehicle as cv
+from mvma2d.pack import vehicle_at
 from mvma2d.results import frames
 from mvma2d.results.format import time_ms, unit
 from mvma2d.results.occupant import RunView
@@ -29,16 +30,18 @@ def region_parameters(result, system: str, every_step: bool = False) -> pd.DataF
     at rest, as in a drop test, where the advice would reject every contact).
     """
     run = RunView(result, 2, every_step)
-    c = run.model.contacts
+    model = run.model
+    c = model.contacts
     factor, label = unit("length", system, result.gravity)
     rows = []
     regions = list(result.deck.regions.values())
+    # the start time's vehicle from the deck, not the record: a run that stopped at its first step has none
+    v = vehicle_at(model.vehicle, model.time, np.array([model.time.start]))[0]
     for g, (region_name, segment_name) in enumerate(c.segment_names):
         region = regions[int(c.segments[g, L.SG_REGION])]
         seg = next(s for s in region.segments if s.name == segment_name)
-        v = run.vehicle[0]
         xa, za, xb, zb, *_ = cc.segment_endpoints(c.motion, c.motion_start, g, int(c.segments[g, L.SG_FRAME]),
-                                                  result.time[0], v[cv.X], v[cv.Z], v[cv.VX], v[cv.VZ],
+                                                  model.time.start, v[cv.X], v[cv.Z], v[cv.VX], v[cv.VZ],
                                                   v[cv.THETA], v[cv.OMEGA])
         tx, tz, nx, nz, _ = cc.segment_frame(xa, za, xb, zb, c.segments[g, L.SG_SIGMA])
         limit = c.segments[g, L.SG_LIMIT]

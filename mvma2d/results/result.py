@@ -114,6 +114,8 @@ class Result:
                     "mvma2d does not simulate the steering column yet; the run had none")
         if n == 45:
             return "printer plots are text, not a table: mvma2d.plot.printer_plot.printer_plot_text"
+        if len(self.time) == 0 and n not in (0, 2):   # 0 and 2 are the deck's, at the start time
+            return "the run recorded nothing: it stopped before its first output time"
         filtering = o.cutoff_frequency > 0 and o.termination_frequency > 0 and o.filter_weights > 0
         needs = (((7, 9), filtering, "needs the Martin-Graham filter settings of card 1004"),
                  ((40,), o.femur_sensor_position > 0 or o.femur_sensor_mass > 0,
