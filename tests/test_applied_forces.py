@@ -87,20 +87,18 @@ def test_the_belt_rows_are_the_belt_forces_at_their_routes(belted):
     applied = belted.model.applied
     rows = belted.histories["applied"]
     belts = belted.model.belts
+    k = int(np.argmin(np.abs(belted.time * 1e3 - 40.0)))   # 40 ms: the harness loaded
     for b in belts.active:
         (row,) = np.flatnonzero(np.array(applied.source) == ("lap belt", "upper torso belt", "lower torso belt")[b])
-        out = belt_outputs(belted, b)
-        np.testing.assert_array_equal(rows[:, row, [L.AP_FX, L.AP_FZ]], out[:, [L.BO_FX, L.BO_FZ]])
-        k = int(np.argmin(np.abs(belted.time * 1e3 - 40.0)))   # 40 ms: the harness loaded
         route = [r for r in belt_routes(belts, belted.model.linkage, belted.histories["q"][k], belted.vehicle[k])
                  if r.name == applied.source[row]][0]
         np.testing.assert_allclose(rows[k, row, [L.AP_X, L.AP_Z]], route.points[1], atol=1e-12)
-        if b == 1:
-            force = rows[k, row, [L.AP_FX, L.AP_FZ]]
-            toward = route.points[0] - route.points[1]
-            assert np.linalg.norm(force) > 1000 * 4.448                # the limiter's 1500 lb
-            assert force[0] * toward[1] - force[1] * toward[0] == pytest.approx(0.0, abs=1e-9 * np.linalg.norm(force))
-            assert force @ toward > 0                                  # it pulls toward the anchor
+        # T times the unit vectors from the attachment toward the anchors, from the route
+        units = [(a - route.points[1]) / np.linalg.norm(a - route.points[1]) for a in np.delete(route.points, 1, 0)]
+        tension = belt_outputs(belted, b)[k, L.BO_TENSION]
+        np.testing.assert_allclose(rows[k, row, [L.AP_FX, L.AP_FZ]], tension * np.sum(units, axis=0),
+                                   rtol=1e-12, atol=1e-9)
+    assert belt_outputs(belted, L.BELT_UPPER)[k, L.BO_TENSION] > 1000 * 4.448   # on the limiter's 1500 lb
 
 
 @pytest.mark.parametrize("name", ["example_1", "pushed", "belted"])

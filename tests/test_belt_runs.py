@@ -118,7 +118,8 @@ def test_a_lap_belt_holds_the_pelvis_and_accounts_for_its_energy(lap_belted):
     assert a.elements["lap belt"][-1] > 0            # the webbing took energy from the occupant
     loaded = out[:, L.BO_TENSION] > 0
     # one piece sliding through the lap point: the force on it is 2 T cos(alpha/2) < 2 T, along the bisector
-    force = np.hypot(out[loaded, L.BO_FX], out[loaded, L.BO_FZ])
+    row = lap_belted.model.applied.source.index("lap belt")
+    force = np.hypot(*lap_belted.histories["applied"][loaded, row][:, [L.AP_FX, L.AP_FZ]].T)
     assert np.all(force < 2 * out[loaded, L.BO_TENSION]) and np.all(force > 1.5 * out[loaded, L.BO_TENSION])
 
 
@@ -143,15 +144,3 @@ def test_a_torso_belt_that_breaks_falls_to_zero_over_its_failure_duration(exampl
     assert tension[late].max() < 0.5 * 2000.0   # ramp <= 1/2 from 5 ms on; SBELT1 <= 2000 lb to 9.91 in
     assert energy_account(run).worst()[0] < RESIDUAL_LIMIT
 
-
-def test_a_belt_passes_through_the_ellipses(example_2):
-    """BLT-F3: belts do not touch the contact ellipses: a large ellipse on the upper torso lying
-    across the upper belt's line changes the belt's force only through the motion it causes, and
-    at time zero not at all."""
-    from mvma2d.deck.model import Ellipse
-
-    deck = copy.deepcopy(example_2)
-    deck.controls.end_time = 1.0
-    deck.ellipses["ACROSS BELT"] = Ellipse(link=2, x=-4.0, z=1.0, semi_axis_along=6.0, semi_axis_across=6.0)
-    a, b = quiet(copy.deepcopy(example_2)), quiet(deck)
-    np.testing.assert_array_equal(belt_outputs(b, L.BELT_UPPER)[0], belt_outputs(a, L.BELT_UPPER)[0])

@@ -153,18 +153,14 @@ N_BELT = 3
  ), N_BELT_PARAM = blocks(1, 1, 1, 1, 1, 2, 2, 1, 1, 1, 1, 1, 1, 1, 1, 1)
 BS_BROKEN = 0            # time the belt broke [s]; -1: intact
 N_BELT_STATE = 1
-# outputs of each belt at an output time (category 4, Figure 13-33)
+# outputs of each belt at an output time (category 4, Figure 13-33; its force and point are the
+# belt's row of the applied force record, its strain the elongation over BT_LENGTH)
 (BO_DEFLECTION,          # elongation beyond the taut length [m] (negative while slack)
- BO_STRAIN,              # elongation over the unstretched length
  BO_RATE,                # elongation rate [m/s]
- BO_RING_TENSION,        # tension of a ring strap balancing the belt's ring [N] (none in the three-belt system)
- BO_UNADJUSTED,          # tension of the webbing law, after any failure ramp [N]
- BO_ADJUSTMENT,          # interbelt adjustment [N] (none in the three-belt system)
- BO_TENSION,             # resultant tension [N]
+ BO_TENSION,             # tension [N], after any failure ramp
  BO_HEADING,             # angle of the line from anchor to body point, vehicle frame [rad] (0 without tension)
  BO_ABSORBED,            # energy a complete unloading from the largest elongation would leave absorbed [J]
- BO_FX, BO_FZ,           # force on the body, inertial [N]
- ), N_BELT_OUT = blocks(*([1] * 11))
+ ), N_BELT_OUT = blocks(1, 1, 1, 1, 1)
 
 # energies integrated with the motion [J] (the energy account, mvma2d.results.energy): what
 # the dampers absorbed (>= 0), then the work done on the occupant relative to the vehicle by

@@ -38,13 +38,9 @@ from mvma2d.core._jit import helper, jit_inline
 from mvma2d.core.layout import (
     BO_ABSORBED,
     BO_DEFLECTION,
-    BO_FX,
-    BO_FZ,
     BO_HEADING,
     BO_RATE,
-    BO_STRAIN,
     BO_TENSION,
-    BO_UNADJUSTED,
     BT_APPLIED,
     BT_BASE,
     BT_BODY,
@@ -439,19 +435,12 @@ def add_belts(sub, t, vrow, q, qd, ws, dy, record):
         dy[_ENERGY + E_BELT + b] = tension * rate
         if record:
             out = EL_BELT + N_BELT_OUT * b
-            for c in range(N_BELT_OUT):
-                ws.elements[out + c] = 0.0
-            length = p[b, BT_LENGTH]
             ws.elements[out + BO_DEFLECTION] = delta
-            ws.elements[out + BO_STRAIN] = delta / length if length > 0.0 else 0.0
             ws.elements[out + BO_RATE] = rate
-            ws.elements[out + BO_UNADJUSTED] = tension
             ws.elements[out + BO_TENSION] = tension
             ws.elements[out + BO_HEADING] = cb.belt_heading(ws.vehicle, vrow, -sx, -sz) if tension > 0.0 else 0.0
-            scale = length if p[b, BT_STRAIN] != 0.0 else 1.0  # N per unit strain -> J
+            scale = p[b, BT_LENGTH] if p[b, BT_STRAIN] != 0.0 else 1.0  # N per unit strain -> J
             ws.elements[out + BO_ABSORBED] = cmat.absorbed_energy(sub.material_state, b) * scale
-            ws.elements[out + BO_FX] = fx
-            ws.elements[out + BO_FZ] = fz
             ia.record_applied(ws.applied, int(p[b, BT_APPLIED]), rp[0], rp[1], fx, fz)
     return 0.0
 

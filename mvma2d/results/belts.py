@@ -57,14 +57,15 @@ def belt_forces(result, system: str, every_step: bool = False) -> pd.DataFrame:
     belts = result.model.belts
     for b in belts.active:
         o = belt_outputs(result, b)[:run.n]
+        tension = o[:, L.BO_TENSION] / ff
+        none = np.where(np.isfinite(tension), 0.0, np.nan)   # no rings, no interbelt adjustment
         frames_.append(pd.DataFrame({
             "belt": BELT_NAMES[b], "webbing": belts.materials[b], "time [ms]": t,
-            f"deflection [{ll}]": o[:, L.BO_DEFLECTION] / lf, "strain": o[:, L.BO_STRAIN],
+            f"deflection [{ll}]": o[:, L.BO_DEFLECTION] / lf,
+            "strain": o[:, L.BO_DEFLECTION] / belts.params[b, L.BT_LENGTH],
             f"deflection rate [{vl}]": o[:, L.BO_RATE] / vf,
-            f"ring equilibrium tension [{fl}]": o[:, L.BO_RING_TENSION] / ff,
-            f"unadjusted tension [{fl}]": o[:, L.BO_UNADJUSTED] / ff,
-            f"tension adjustment [{fl}]": o[:, L.BO_ADJUSTMENT] / ff,
-            f"resultant force [{fl}]": o[:, L.BO_TENSION] / ff,
+            f"ring equilibrium tension [{fl}]": none, f"unadjusted tension [{fl}]": tension,
+            f"tension adjustment [{fl}]": none, f"resultant force [{fl}]": tension,
             "resultant heading [deg]": np.degrees(o[:, L.BO_HEADING]),
             f"absorbed energy [{el}]": o[:, L.BO_ABSORBED] / ef,
         }))

@@ -83,14 +83,15 @@ def test_time_zero_tensions_heading_and_out_of_plane_parts(pages, printed, run):
     assert np.all(belts.out_of_plane[belts.active] >= 0)
 
 
-def test_ring_tension_and_adjustment_are_zero_and_resultant_is_unadjusted(pages, printed):
-    """The three-belt system has neither; the printed 9.0 ring tension at 0 ms is OCR damage (every
-    other row prints 0.0)."""
-    assert (pages["ring equilibrium tension [lb]"] == 0).all()
-    assert (pages["tension adjustment [lb]"] == 0).all()
-    assert (pages["resultant force [lb]"] == pages["unadjusted tension [lb]"]).all()
+def test_the_printed_page_has_no_ring_tension_or_adjustment(printed):
+    """What lets the three-belt pages print zero ring tension and adjustment and the tension twice:
+    Figure 13-33 does, to its single-precision rounding (0.002 lb), except the 0 ms ring tension 9.0,
+    OCR damage (every other row prints 0.0)."""
     assert (printed["ring_equilibrium_tension_lb"].drop(0.0) == 0).all()
     assert printed.loc[0.0, "ring_equilibrium_tension_lb"] == 9.0
+    assert (printed["tension_adjustment_lb"] == 0).all()
+    resultant = printed["resultant_force_lb"].drop(35.0)   # 35 ms: its two tension copies differ by 1 lb
+    np.testing.assert_allclose(resultant, printed["unadjusted_tension_lb"].drop(35.0), rtol=0, atol=0.0021)
 
 
 def test_the_webbing_law_fed_the_printed_elongations(deck, printed):
