@@ -241,8 +241,7 @@ def summary(result, deck_path) -> str:
         lines.append(energy_account(result).describe(*reversed(unit(
             "energy", display_system(result.deck, None), result.gravity))))
     c = result.deck.controls
-    missing = [what for what, on in (("the advanced belt system", c.belt_system == 3), ("the airbag", c.airbag),
-                                     ("the steering column", c.steering_column)) if on]
+    missing = [what for what, on in (("the airbag", c.airbag), ("the steering column", c.steering_column)) if on]
     if missing:
         lines.append(f"note: this version of mvma2d does not yet simulate {' or '.join(missing)}; the run had none")
     peaks = belt_peaks(result)

@@ -11,7 +11,6 @@ printer plots of ``mvma2d.plot.printer_plot``.
 from __future__ import annotations
 
 from mvma2d.deck.model import DEFAULT_CATEGORY_ORDER
-from mvma2d.pack import BELT_NAMES
 from mvma2d.results import categories
 from mvma2d.results.result import Result, title_lines
 
@@ -46,7 +45,7 @@ def category_text(result: Result, category: int, *, units: str | None = None) ->
 
         belts = result.belts(units=units)
         for b in result.model.belts.active:
-            page = belts[belts["belt"] == BELT_NAMES[b]].drop(columns=["belt", "webbing"])
+            page = belts[belts["belt"] == result.model.belts.names[b]].drop(columns=["belt", "webbing"])
             body += "\n" + page_heading(result, b) + "\n\n" + _text(page) + "\n"
     return heading + "\n\n" + body + "\n"
 

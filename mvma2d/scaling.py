@@ -61,7 +61,7 @@ Not scaled, by choice:
   friction pairs (mu1, mu2 belong to an ellipse class *and* a region class),
   belts and webbing, the airbag, the steering column, the head force, the output
   deck. Some of these hold body-frame lengths the user may want to scale too:
-  belt attachment points on the links (cards 218, 711), the airbag's occupant
+  belt attachment points on the links (cards 218, 718), the airbag's occupant
   widths and profile points, the head force's point, the femur load sensor's
   position and mass (card 1003).
 

@@ -40,6 +40,9 @@ _CAUSES = {
                    "try a smaller integration step (card 101 field 7)"),
     L.ST_NECK: ("the neck has collapsed to zero length",
                 "neck compression too soft (card 242) for the loads, or too large a step"),
+    L.ST_RING: ("the force balance of a slip ring on its strap did not converge",
+                "its iteration limit or largest step (card 719 fields 4-5) too small for how far the ring moves "
+                "in a step, or a ring pulled where no strap holds it (check its strap's anchor and webbing)"),
 }
 
 
@@ -245,9 +248,9 @@ def simulate(deck: Deck, *, progress: Callable[[float], None] | None = None) -> 
     -----
     This version integrates the occupant linkage with its joints, neck,
     shoulder, muscles, gravity, the head applied force, its contacts with
-    the vehicle interior and between its ellipses, and the three-belt system;
-    the advanced belt system, the airbag and the steering column follow in
-    later versions.
+    the vehicle interior and between its ellipses, and the three-belt or the
+    advanced belt system; the airbag and the steering column follow in later
+    versions.
     """
     errors = [i for i in validate(deck) if i.severity == "error"]
     if errors:
@@ -264,8 +267,7 @@ def simulate(deck: Deck, *, progress: Callable[[float], None] | None = None) -> 
     vehicle = vehicle_half[::2]
     contacts = model.contacts
     c = deck.controls
-    missing = [what for what, on in (("the advanced belt system (card 102 field 1 = 3)", c.belt_system == 3),
-                                     ("the airbag (field 2)", c.airbag),
+    missing = [what for what, on in (("the airbag (card 102 field 2)", c.airbag),
                                      ("the steering column (field 3)", c.steering_column)) if on]
     if missing:
         warnings.warn("this version of mvma2d does not simulate " + ", ".join(missing) + ": the occupant moves "
@@ -322,6 +324,9 @@ def simulate(deck: Deck, *, progress: Callable[[float], None] | None = None) -> 
             what, cause = _CAUSES[int(status[0])]
             detail = int(status[2])
             quantity = COORDINATE_LABELS[detail % L.NQ] if detail >= 0 else None
+            if status[0] == L.ST_RING:
+                residual = run.submodels.belts.advanced.ring_state[detail, L.RS_FAILED]
+                quantity = f"ring R{detail + 1} force balance, residual {residual:.4g} N"
             if status[0] == L.ST_RUNAWAY and quantity:
                 quantity += " rate"
         result.completed = False

@@ -251,7 +251,9 @@ def test_every_energy_slot_of_the_state_reaches_the_account():
     """Each of the N_ENERGY slots, and each contact energy, changes the residual, the energy put in or
     what an element absorbed when it changes: no submodel's energy is integrated and then left out
     of the account. Example 2: it has every kind of slot in use (joints, muscles' dampers, neck,
-    shoulder, contacts and the three belts)."""
+    shoulder, contacts and the three belts); the belt pages it does not use (N_BELT_PAGE has room for
+    the advanced system's seven segments) are the only slots left out, and for the advanced system
+    every page with a body end reaches the account (its ring straps do no work on the occupant)."""
     import dataclasses
 
     example_2 = quiet(mvma2d.load_deck(DECKS / "tutorial_example_2.dat"))
@@ -271,6 +273,16 @@ def test_every_energy_slot_of_the_state_reaches_the_account():
         return not all(same)
 
     missed = [k for k in range(L.N_ENERGY) if not moved("energy", (k,))]
-    assert missed == []
+    assert missed == [L.E_BELT + b for b in range(L.N_BELT_PAGE) if b not in example_2.model.belts.active]
+    advanced = quiet(mvma2d.load_deck(DECKS / "advanced_belt_example.dat"))
+    base_advanced = energy_account(advanced)
+    for b in advanced.model.belts.active:
+        histories = dict(advanced.histories)
+        histories["energy"] = histories["energy"].copy()
+        histories["energy"][:, L.E_BELT + b] += 1.0
+        r = dataclasses.replace(advanced, histories=histories)
+        r.keep_model(advanced.model)
+        moved_residual = not np.allclose(energy_account(r).residual, base_advanced.residual, rtol=0, atol=1e-6)
+        assert moved_residual == (advanced.model.belts.bodies[b] >= 0), advanced.model.belts.names[b]
     loaded = int(np.argmax(np.nan_to_num(example_2.histories["contacts"][..., L.CO_NORMAL]).max(axis=0)))
     assert all(moved("contact_energy", (loaded, c)) for c in range(L.N_CONTACT_ENERGY))

@@ -6,7 +6,10 @@ rates and accelerations at the output times, the energy states, every contact's 
 per-step MU record, as this machine computed them. Regenerate it only when a change of results is
 intended and explained: ``python -m tests.test_key_histories``. Regenerated for issue 15: the
 belts' energy slots and outputs widened "energy" and "elements" (Example 1's values unchanged,
-within 5e-14 of each array's largest), and Example 2 runs belted. The tolerance (1e-10 relative
+within 5e-14 of each array's largest), and Example 2 runs belted. Regenerated again for the advanced
+belt system: seven belt pages of eight outputs and the ring, slip and reel elements widened "energy"
+and "elements"; every value stored before is bit-identical at its new place, the new columns are
+zero but Example 2's unadjusted tension (its tension). The tolerance (1e-10 relative
 to each array's largest value) lets another CPU's rounding, and the compiler's, through.
 """
 

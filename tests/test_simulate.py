@@ -84,7 +84,7 @@ def _deck_warnings(deck):
     return result, [str(w.message) for w in caught if issubclass(w.category, mvma2d.DeckWarning)]
 
 
-def test_example_2_runs_its_belts_and_the_advanced_system_is_said_to_be_missing():
+def test_example_2_runs_its_belts_and_the_advanced_system_runs_too():
     import mvma2d
     from mvma2d.deck.model import AdvancedBeltSystem
     from tests.conftest import DECKS
@@ -98,8 +98,8 @@ def test_example_2_runs_its_belts_and_the_advanced_system_is_said_to_be_missing(
     assert _deck_warnings(deck)[0].model.belts.active == [0]
     deck.controls.belt_system = 3
     deck.advanced_belt = AdvancedBeltSystem()
-    result, said = _deck_warnings(deck)
-    assert any("does not simulate the advanced belt system (card 102 field 1 = 3)" in m for m in said)
+    result, said = _deck_warnings(deck)   # an advanced system of no segments: nothing to simulate
+    assert not any("does not simulate" in m for m in said)
     assert result.model.belts.active == []
 
 

@@ -53,17 +53,14 @@ from mvma2d.core.layout import (
     ST_NECK,
     ST_NONFINITE,
     ST_OK,
+    ST_RING,
     ST_RUNAWAY,
     ST_SINGULAR,
     TH1,
     TH2,
     TH4,
-    THN,
-    UPPER_TORSO,
-    X2,
-    Z2,
 )
-from mvma2d.core.vehicle import ALPHA, AX, AZ, OMEGA, VX, VZ, X, Z
+from mvma2d.core.vehicle import ALPHA, AX, AZ, OMEGA, X, Z, relative_rates
 
 
 class Submodels(NamedTuple):
@@ -80,19 +77,6 @@ class Submodels(NamedTuple):
 #: rates beyond these mean the solution has run away [rad/s, m/s]
 RUNAWAY_ANGULAR = 1.0e4
 RUNAWAY_LINEAR = 1.0e3
-
-
-@jit
-def relative_rates(q, qd, pos, vrow, vehicle, u):
-    """``u = qd - qd_v``: the rates relative to the linkage moving rigidly with the vehicle."""
-    w = vehicle[vrow, OMEGA]
-    for k in range(NQ):
-        u[k] = qd[k]
-    u[X2] -= vehicle[vrow, VX] + w * (pos[UPPER_TORSO, 1] - vehicle[vrow, Z])
-    u[Z2] -= vehicle[vrow, VZ] - w * (pos[UPPER_TORSO, 0] - vehicle[vrow, X])
-    for b in range(8):
-        u[TH1 + b] -= w
-    u[THN] -= w
 
 
 @jit
@@ -159,6 +143,9 @@ def derivatives(t, y, dy, model, ws, vrow, record):
     supplied += sm.add_shoulder(model.shoulder, t, vrow, q, qd, ws, dy, record)
     supplied += sm.add_head_force(model.head_force, t, vrow, q, qd, ws, dy, record)
     supplied += sm.add_belts(model.belts, t, vrow, q, qd, ws, dy, record)
+    ring = sm.belt_failure(model.belts)
+    if ring >= 0:
+        return ST_RING, ring
     dy[ne + E_SUPPLIED] = supplied
     for k in range(NQ):
         h[k] = Q[k] - h[k]

@@ -153,14 +153,84 @@ N_BELT = 3
  ), N_BELT_PARAM = blocks(1, 1, 1, 1, 1, 2, 2, 1, 1, 1, 1, 1, 1, 1, 1, 1)
 BS_BROKEN = 0            # time the belt broke [s]; -1: intact
 N_BELT_STATE = 1
-# outputs of each belt at an output time (category 4, Figure 13-33; its force and point are the
-# belt's row of the applied force record, its strain the elongation over BT_LENGTH)
-(BO_DEFLECTION,          # elongation beyond the taut length [m] (negative while slack)
+# outputs of each belt page at an output time (category 4, Figure 13-33): the three-belt system's
+# belts in BELT_* order, or the advanced system's segments B1-B7 (its force and point are the
+# page's row of the applied force record, its strain the elongation over the unstretched length)
+N_BELT_PAGE = 7
+(BO_DEFLECTION,          # elongation of its webbing beyond the taut length [m] (negative while slack)
  BO_RATE,                # elongation rate [m/s]
- BO_TENSION,             # tension [N], after any failure ramp
- BO_HEADING,             # angle of the line from anchor to body point, vehicle frame [rad] (0 without tension)
+ BO_TENSION,             # tension [N]: after any failure ramp or interbelt adjustment (the resultant)
+ BO_HEADING,             # angle of the line from its vehicle end to its body end, vehicle frame [rad] (0 without tension)
  BO_ABSORBED,            # energy a complete unloading from the largest elongation would leave absorbed [J]
- ), N_BELT_OUT = blocks(1, 1, 1, 1, 1)
+ BO_RING_TENSION,        # the load on the anchorage of its ring (strap or vehicle) [N]; 0 without a ring
+ BO_UNADJUSTED,          # tension before the interbelt adjustment [N]
+ BO_ADJUSTMENT,          # the interbelt adjustment [N]
+ ), N_BELT_OUT = blocks(1, 1, 1, 1, 1, 1, 1, 1)
+
+# advanced belt system (cards 717-721; mvma2d.core.advanced_belts): seven straight segments between
+# anchors, the slip rings R1, R2 and points on the body (SPEC 2.2), chained B7-R1-B1-torso-B2-R2-B3-lap-B4
+# with the ring straps B6 (R1 to A1) and B5 (R2 to A2). End 0 of a segment is toward the vehicle, end 1
+# toward the body.
+N_SEGMENT = 7
+RING_STRAPS = (5, 4)     # the ring strap of R1 (B6) and of R2 (B5)
+END_NONE, END_ANCHOR, END_BODY, END_RING = 0, 1, 2, 3
+# columns of a segment end: its kind, then an anchor's x, z (vehicle frame [m]), a body point's
+# body, base point, xi, zeta (along i_b, k_b [m]) or a ring's number (0 R1, 1 R2)
+(EN_KIND, EN_A, EN_B, EN_C, EN_D), N_END = blocks(1, 1, 1, 1, 1)
+(SG_ON,                  # 1.0: the segment is present
+ SG_PIECE,               # its piece of webbing (the piece's row: its lowest segment)
+ SG_END,                 # its two ends, N_END columns each
+ SG_DISTANCE0,           # in-plane length at the start time [m]
+ SG_SLACK,               # initial slack [m]; negative: pretension
+ SG_LENGTH,              # unstretched three-dimensional length [m]
+ SG_APPLIED,             # its row of the applied force record, -1 without a body end
+ ), N_SEGMENT_PARAM = blocks(1, 1, 2 * N_END, 1, 1, 1, 1)
+# a piece of webbing: segments paired through a freely slipping ring or torso or lap option,
+# one tension from their total elongation (row = its lowest segment)
+(PC_ON, PC_MATERIAL, PC_STRAIN, PC_LENGTH,   # on, webbing row, 1.0 strain curves, unstretched length [m]
+ PC_REEL,                # its inertia reel (0-2), -1 none
+ ), N_PIECE_PARAM = blocks(1, 1, 1, 1, 1)
+PS_OFFSET = 0            # webbing moved into the piece by slipping, or paid out by its reel before locking [m]
+N_PIECE_STATE = 1
+# the four places where neighbouring segments of the chain meet
+LINK_RING1, LINK_TORSO, LINK_RING2, LINK_LAP = 0, 1, 2, 3
+N_LINK = 4
+(LINK_INDEPENDENT, LINK_FREE, LINK_FRICTION, LINK_CAPSTAN, LINK_SATURATION, LINK_INFLUENCE) = range(6)
+(LK_KIND,                # LINK_*
+ LK_J, LK_K,             # the two segments
+ LK_RING,                # the ring they meet at (0, 1), -1: on the body
+ LK_STATIC, LK_SLIDING,  # friction coefficients (one value at a ring)
+ LK_SATURATION,          # saturation force difference [N]
+ LK_INFLUENCING,         # 0: segment j influences k; 1: k influences j
+ LK_FRACTION, LK_BOUND,  # influence fraction, largest adjustment [N]
+ ), N_LINK_PARAM = blocks(1, 1, 1, 1, 1, 1, 1, 1, 1, 1)
+LS_SLIP = 0              # webbing moved from segment k's piece to segment j's [m]
+N_LINK_STATE = 1
+RING_NONE, RING_FIXED, RING_FREE = 0, 1, 2
+(RG_KIND,                # RING_*
+ RG_X, RG_Z,             # fixed: its place; free: its start, vehicle frame [m]
+ RG_TOLERANCE,           # force balance tolerance [N]
+ RG_ITERATIONS,          # iteration limit
+ RG_STEP,                # largest move per iteration [m]
+ ), N_RING_PARAM = blocks(1, 1, 1, 1, 1, 1)
+(RS_X, RS_Z,             # position at the last accepted step, vehicle frame [m]
+ RS_VX, RS_VZ,           # its rate over that step [m/s]
+ RS_FAILED,              # -1; the residual force [N] of a balance that did not converge
+ ), N_RING_STATE = blocks(1, 1, 1, 1, 1)
+(RL_ON,
+ RL_PIECE,               # the piece of webbing it pays out
+ RL_SENSING,             # 1 vehicle-sensitive, 2 webbing-sensitive
+ RL_LOCK_TIME,           # vehicle-sensitive: locks at this time [s]; 0 uses the limits
+ RL_ACCELERATION,        # vehicle-sensitive: inertial acceleration at the anchor [m/s^2]; 0 none
+ RL_PITCH,               # vehicle-sensitive: |pitch| [rad]; 0 none
+ RL_RATE,                # webbing-sensitive: feed-out rate [m/s]; 0 none
+ RL_FEED_ACCELERATION,   # webbing-sensitive: feed-out acceleration [m/s^2]; 0 none
+ RL_ANCHOR,              # the anchor x, z, vehicle frame [m]
+ ), N_REEL_PARAM = blocks(1, 1, 1, 1, 1, 1, 1, 1, 2)
+N_REEL = 3
+(RLS_LOCKED,             # time it locked [s]; -1 unlocked
+ RLS_RATE,               # feed-out rate at the last accepted step [m/s]
+ ), N_REEL_STATE = blocks(1, 1)
 
 # energies integrated with the motion [J] (the energy account, mvma2d.results.energy): what
 # the dampers absorbed (>= 0), then the work done on the occupant relative to the vehicle by
@@ -175,11 +245,11 @@ N_BELT_STATE = 1
  E_NECK_WORK,            # neck axial spring and damper
  E_SHOULDER_WORK,        # shoulder springs and damper
  E_HEAD_FORCE_WORK,      # head applied force (cards 605, 606)
- E_BELT,                 # energy each belt took from the occupant (tension times elongation rate), BELT_* order
+ E_BELT,                 # energy each belt page took from the occupant (the work of its forces on the body)
  E_GRAVITY_WORK,         # gravity, relative to the vehicle
  E_VEHICLE_WORK,         # the inertial load of the vehicle's motion
  E_SUPPLIED,             # positive part of the work of gravity, the vehicle, the head force and moving regions
- ), N_ENERGY = blocks(NJ, NJ, N_MUSCLE_SITE, 1, 1, NJ, N_MUSCLE_SITE, 1, 1, 1, N_BELT, 1, 1, 1)
+ ), N_ENERGY = blocks(NJ, NJ, N_MUSCLE_SITE, 1, 1, NJ, N_MUSCLE_SITE, 1, 1, 1, N_BELT_PAGE, 1, 1, 1)
 # then, for each interaction (ellipse-segment pairs, then ellipse pairs), three more [J]
 EC_NORMAL = 0            # energy into the materials: normal force times deflection rate
 EC_FRICTION = 1          # absorbed by friction (>= 0)
@@ -196,8 +266,12 @@ JC_MUSCLE = 4
  EL_SHOULDER,            # shoulder spring x, z, damper x, z [N] (upper torso axes), excursion muscle [N], link muscle [N-m]
  EL_MUSCLE_TENSION,      # the eleven muscle tensions [N-m or N]
  EL_STOP_ENERGY,         # energy the eight joint stops would absorb on unloading now [J]
- EL_BELT,                # N_BELT_OUT outputs of each belt (BO_*), BELT_* order
- ), N_ELEMENT = blocks(NJ * N_JOINT_COMPONENTS, 1, 1, 1, 6, N_MUSCLE_SITE, NJ, N_BELT * N_BELT_OUT)
+ EL_BELT,                # N_BELT_OUT outputs of each belt page (BO_*)
+ EL_RING,                # advanced belt system: R1 x, z, R2 x, z, vehicle frame [m]
+ EL_SLIP,                # webbing slipped at each link (LS_SLIP) [m]
+ EL_REEL,                # the time each reel locked [s]; -1 unlocked or absent (0: three-belt system)
+ ), N_ELEMENT = blocks(NJ * N_JOINT_COMPONENTS, 1, 1, 1, 6, N_MUSCLE_SITE, NJ, N_BELT_PAGE * N_BELT_OUT, 4, N_LINK,
+                       N_REEL)
 
 # ---------------------------------------------------------------------------
 # mvma2d.core.interaction: contact ellipses, interior segments, interactions.
@@ -219,6 +293,7 @@ SG_MATERIAL = 4             # row of the material arrays
 SG_CLASS = 5                # region friction class 0-9
 SG_REGION = 6               # region index (deck order)
 N_SEGMENT = 7
+RING_STRAPS = (5, 4)     # the ring strap of R1 (B6) and of R2 (B5)
 # contact controls (cards 102, 103)
 CC_LARGEST, CC_SMALLEST = 0, 1                # shared-deformation trial adjustments [m]
 CC_ITERATIONS = 2                             # shared-deformation iteration limit
@@ -255,4 +330,4 @@ N_APPLIED = 4
 MU_ANGLES = 6
 N_MU = 9
 # integration status
-ST_OK, ST_SINGULAR, ST_NONFINITE, ST_RUNAWAY, ST_NECK = 0, 1, 2, 3, 4
+ST_OK, ST_SINGULAR, ST_NONFINITE, ST_RUNAWAY, ST_NECK, ST_RING = 0, 1, 2, 3, 4, 5

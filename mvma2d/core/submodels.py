@@ -29,6 +29,7 @@ from typing import NamedTuple
 
 import numpy as np
 
+from mvma2d.core import advanced_belts as ab
 from mvma2d.core import belts as cb
 from mvma2d.core import interaction as ia
 from mvma2d.core import joints as jt
@@ -37,10 +38,13 @@ from mvma2d.core import materials as cmat
 from mvma2d.core._jit import helper, jit_inline
 from mvma2d.core.layout import (
     BO_ABSORBED,
+    BO_ADJUSTMENT,
     BO_DEFLECTION,
     BO_HEADING,
     BO_RATE,
+    BO_RING_TENSION,
     BO_TENSION,
+    BO_UNADJUSTED,
     BT_APPLIED,
     BT_BASE,
     BT_BODY,
@@ -66,8 +70,15 @@ from mvma2d.core.layout import (
     EL_NECK_DAMPER,
     EL_NECK_MUSCLE,
     EL_NECK_SPRING,
+    EL_REEL,
+    EL_RING,
     EL_SHOULDER,
+    EL_SLIP,
     EL_STOP_ENERGY,
+    EN_A,
+    EN_B,
+    EN_C,
+    EN_D,
     HEAD,
     HF_FRAME,
     HF_ON,
@@ -76,20 +87,41 @@ from mvma2d.core.layout import (
     JC_MUSCLE,
     JR_EXTENSION,
     LN,
+    LS_SLIP,
     MS_NECK_AXIAL,
     MS_SHOULDER_EXCURSION,
     MS_SHOULDER_LINK,
     N_BELT,
     N_BELT_OUT,
+    N_BELT_PAGE,
+    N_END,
     N_JOINT_COMPONENTS,
     N_JOINT_TORQUE,
+    N_LINK,
+    N_REEL,
+    N_SEGMENT,
     NJ,
     NQ,
+    PC_LENGTH,
+    PC_STRAIN,
+    RG_KIND,
+    RING_FREE,
+    RLS_LOCKED,
+    RS_FAILED,
+    RS_VX,
+    RS_VZ,
+    RS_X,
+    RS_Z,
+    SG_APPLIED,
+    SG_END,
+    SG_ON,
+    SG_PIECE,
     SH_RADIUS,
     TH1,
     XS,
     ZS,
 )
+from mvma2d.core.vehicle import relative_rates
 
 _TINY = 1.0e-9  # m: shoulder excursion below which its direction is undefined
 _ENERGY = 2 * NQ  # the energy slots follow q and qd in the state
@@ -162,16 +194,39 @@ class HeadForce(NamedTuple):
     applied_row: int       # its row of the applied force record
 
 
-class Belts(NamedTuple):
-    """The three-belt system (cards 218, 501, 701-703; :mod:`mvma2d.core.belts`)."""
+class AdvancedBelts(NamedTuple):
+    """The advanced belt system (cards 717-721; :mod:`mvma2d.core.advanced_belts`)."""
 
+    segments: np.ndarray     # (N_SEGMENT, N_SEGMENT_PARAM), SG_* rows
+    pieces: np.ndarray       # (N_SEGMENT, N_PIECE_PARAM), PC_*
+    links: np.ndarray        # (N_LINK, N_LINK_PARAM), LK_*
+    rings: np.ndarray        # (2, N_RING_PARAM), RG_*
+    reels: np.ndarray        # (N_REEL, N_REEL_PARAM), RL_*
+    piece_state: np.ndarray  # (N_SEGMENT, N_PIECE_STATE)
+    link_state: np.ndarray   # (N_LINK, N_LINK_STATE)
+    ring_state: np.ndarray   # (2, N_RING_STATE)
+    reel_state: np.ndarray   # (N_REEL, N_REEL_STATE)
+    ring_at: np.ndarray      # scratch (2, 2): the rings' positions at the evaluation, vehicle frame
+    body: np.ndarray         # scratch (N_SEGMENT, N_BODY_WORK): each segment's body end
+    body_jac: np.ndarray     # scratch (N_SEGMENT, 2, NQ): its Jacobian
+    work: np.ndarray         # scratch (N_SEGMENT, N_SEGMENT_WORK)
+    piece_work: np.ndarray   # scratch (N_SEGMENT, N_PIECE_WORK)
+    newton: np.ndarray       # scratch (4, N_NEWTON_COLUMNS)
+
+
+class Belts(NamedTuple):
+    """The belt system of card 102 field 1: the three-belt system (cards 218, 501, 701-703;
+    :mod:`mvma2d.core.belts`) or the advanced one (``advanced``). Either fills the belt pages."""
+
+    system: int                 # card 102 field 1: 0 none, 1 lap belt, 2 three belts, 3 advanced
     params: np.ndarray          # (N_BELT, N_BELT_PARAM), BELT_* rows
     materials: np.ndarray       # the webbing materials (core.materials arrays)
     curves: np.ndarray
     points: np.ndarray
     state: np.ndarray           # (N_BELT, N_BELT_STATE)
-    material_state: np.ndarray  # (N_BELT, N_MATERIAL_STATE)
-    active: int                 # number of belts simulated (0: the submodel does nothing)
+    material_state: np.ndarray  # (N_BELT_PAGE, N_MATERIAL_STATE): each belt's or piece's webbing
+    active: int                 # number of belts or segments simulated (0: the submodel does nothing)
+    advanced: AdvancedBelts
 
 
 class Contacts(NamedTuple):
@@ -412,10 +467,12 @@ def update_contacts(sub, t, dt, vrow, q, qd, ws):
 @jit_inline
 def add_belts(sub, t, vrow, q, qd, ws, dy, record):
     """Each belt's tension along its segments, at its body point."""
-    for b in range(N_BELT):
+    for b in range(N_BELT_PAGE):
         dy[_ENERGY + E_BELT + b] = 0.0
     if sub.active == 0:
         return 0.0
+    if sub.system == 3:
+        return add_advanced_belts(sub, t, vrow, q, qd, ws, dy, record)
     p = sub.params
     rp, Jp = ws.rp, ws.Jp
     for b in range(N_BELT):
@@ -434,24 +491,126 @@ def add_belts(sub, t, vrow, q, qd, ws, dy, record):
             rate -= (Jp[0, k] * sx + Jp[1, k] * sz) * ws.u[k]
         dy[_ENERGY + E_BELT + b] = tension * rate
         if record:
-            out = EL_BELT + N_BELT_OUT * b
-            ws.elements[out + BO_DEFLECTION] = delta
-            ws.elements[out + BO_RATE] = rate
-            ws.elements[out + BO_TENSION] = tension
-            ws.elements[out + BO_HEADING] = cb.belt_heading(ws.vehicle, vrow, -sx, -sz) if tension > 0.0 else 0.0
             scale = p[b, BT_LENGTH] if p[b, BT_STRAIN] != 0.0 else 1.0  # N per unit strain -> J
-            ws.elements[out + BO_ABSORBED] = cmat.absorbed_energy(sub.material_state, b) * scale
+            heading = cb.belt_heading(ws.vehicle, vrow, -sx, -sz) if tension > 0.0 else 0.0
+            record_belt_page(ws.elements, b, delta, rate, tension, heading,
+                             cmat.absorbed_energy(sub.material_state, b) * scale, 0.0, tension)
             ia.record_applied(ws.applied, int(p[b, BT_APPLIED]), rp[0], rp[1], fx, fz)
     return 0.0
 
 
+@helper
+def record_belt_page(elements, page, deflection, rate, tension, heading, absorbed, ring_tension, unadjusted):
+    """Belt page ``page``'s outputs (``BO_*``) into the element record."""
+    out = EL_BELT + N_BELT_OUT * page
+    elements[out + BO_DEFLECTION] = deflection
+    elements[out + BO_RATE] = rate
+    elements[out + BO_TENSION] = tension
+    elements[out + BO_HEADING] = heading
+    elements[out + BO_ABSORBED] = absorbed
+    elements[out + BO_RING_TENSION] = ring_tension
+    elements[out + BO_UNADJUSTED] = unadjusted
+    elements[out + BO_ADJUSTMENT] = tension - unadjusted
+
+
+@jit_inline
+def place_body_ends(a, q, qd, ws):
+    """Position, velocity relative to the vehicle and Jacobian of every segment's body end (end 1)."""
+    seg = a.segments
+    for s in range(N_SEGMENT):
+        if seg[s, SG_ON] == 0.0 or seg[s, SG_APPLIED] < 0.0:
+            continue
+        col = SG_END + N_END
+        Jp = a.body_jac[s]
+        cl.point(int(seg[s, col + EN_B]), int(seg[s, col + EN_A]), seg[s, col + EN_C], seg[s, col + EN_D], q, qd,
+                 ws.pos, ws.jac, ws.gam, ws.rp, Jp, ws.gp)
+        vx = 0.0
+        vz = 0.0
+        for k in range(NQ):
+            vx += Jp[0, k] * ws.u[k]
+            vz += Jp[1, k] * ws.u[k]
+        a.body[s, ab.BW_X] = ws.rp[0]
+        a.body[s, ab.BW_Z] = ws.rp[1]
+        a.body[s, ab.BW_VX] = vx
+        a.body[s, ab.BW_VZ] = vz
+
+
+@jit_inline
+def balance_belt_system(sub, vrow, ws):
+    """The advanced system's rings balanced from their last accepted places; -1 or the ring that failed."""
+    a = sub.advanced
+    for r in range(2):
+        a.ring_at[r, 0] = a.ring_state[r, RS_X]
+        a.ring_at[r, 1] = a.ring_state[r, RS_Z]
+    return ab.balance_rings(a.segments, a.pieces, a.piece_state, a.links, a.rings, a.ring_state, a.reel_state,
+                            sub.materials, sub.curves, sub.points, sub.material_state, ws.vehicle, vrow, a.ring_at,
+                            a.body, a.work, a.piece_work, a.newton)
+
+
+@jit_inline
+def add_advanced_belts(sub, t, vrow, q, qd, ws, dy, record):
+    """The advanced system: rings balanced, each segment's tension at its body end."""
+    a = sub.advanced
+    seg = a.segments
+    place_body_ends(a, q, qd, ws)
+    balance_belt_system(sub, vrow, ws)
+    for s in range(N_SEGMENT):
+        if seg[s, SG_ON] == 0.0:
+            continue
+        g = int(seg[s, SG_PIECE])
+        tension = a.piece_work[g, ab.PW_TENSION]
+        if seg[s, SG_APPLIED] >= 0.0:
+            ux, uz = ab.away(seg, a.work, s, -1)
+            fx = tension * ux
+            fz = tension * uz
+            cl.add_point_force(a.body_jac[s], fx, fz, ws.Q)
+            dy[_ENERGY + E_BELT + s] = -(fx * a.body[s, ab.BW_VX] + fz * a.body[s, ab.BW_VZ])
+            if record:
+                ia.record_applied(ws.applied, int(seg[s, SG_APPLIED]), a.body[s, ab.BW_X], a.body[s, ab.BW_Z], fx,
+                                  fz)
+        if record:
+            p = a.pieces
+            scale = p[g, PC_LENGTH] if p[g, PC_STRAIN] != 0.0 else 1.0
+            ring = ab.segment_ring(seg, s)
+            heading = cb.belt_heading(ws.vehicle, vrow, a.work[s, ab.SW_UX], a.work[s, ab.SW_UZ]) \
+                if tension > 0.0 else 0.0
+            record_belt_page(ws.elements, s, a.piece_work[g, ab.PW_DELTA], a.piece_work[g, ab.PW_RATE], tension,
+                             heading, cmat.absorbed_energy(sub.material_state, g) * scale,
+                             ab.ring_load(seg, a.work, a.piece_work, ring) if ring >= 0 else 0.0,
+                             a.piece_work[g, ab.PW_UNADJUSTED])
+    if record:
+        for r in range(2):
+            ws.elements[EL_RING + 2 * r] = a.ring_at[r, 0]
+            ws.elements[EL_RING + 2 * r + 1] = a.ring_at[r, 1]
+        for k in range(N_LINK):
+            ws.elements[EL_SLIP + k] = a.link_state[k, LS_SLIP]
+        for r in range(N_REEL):
+            ws.elements[EL_REEL + r] = a.reel_state[r, RLS_LOCKED]
+    return 0.0
+
+
+@helper
+def belt_failure(sub):
+    """The ring (0, 1) of the advanced system whose force balance failed, or -1."""
+    if sub.system != 3 or sub.active == 0:
+        return -1
+    for r in range(2):
+        if sub.advanced.ring_state[r, RS_FAILED] >= 0.0:
+            return r
+    return -1
+
+
 @jit_inline
 def update_belts(sub, t, dt, vrow, q, qd, ws):
-    """The webbing histories and the breaking of each belt."""
+    """The webbing histories and the breaking of each belt; the advanced system's reels, slips
+    and rings."""
     if sub.active == 0:
         return
-    p = sub.params
     cl.kinematics(ws.linkage, q, qd, ws.pos, ws.jac, ws.gam)
+    if sub.system == 3:
+        update_advanced_belts(sub, t, dt, vrow, q, qd, ws)
+        return
+    p = sub.params
     for b in range(N_BELT):
         if p[b, BT_ON] == 0.0:
             continue
@@ -460,3 +619,23 @@ def update_belts(sub, t, dt, vrow, q, qd, ws):
         d, _, _ = cb.belt_span(p, b, ws.vehicle, vrow, ws.rp[0], ws.rp[1])
         _, x = cb.elongation(p, b, d)
         cb.belt_update(p, b, sub.materials, sub.curves, sub.points, sub.material_state, sub.state, t, x)
+
+
+@jit_inline
+def update_advanced_belts(sub, t, dt, vrow, q, qd, ws):
+    """Reels locked, friction links settled, rings' places and rates, webbing histories."""
+    a = sub.advanced
+    relative_rates(q, qd, ws.pos, vrow, ws.vehicle, ws.u)
+    place_body_ends(a, q, qd, ws)
+    balance_belt_system(sub, vrow, ws)
+    ab.update_reels(a.segments, a.pieces, a.piece_state, a.reels, a.reel_state, t, dt, ws.vehicle, vrow, a.work,
+                    a.piece_work)
+    ab.slip_links(a.segments, a.pieces, a.piece_state, a.links, a.link_state, a.reel_state, sub.materials,
+                  sub.curves, sub.points, sub.material_state, a.work, a.piece_work)
+    for r in range(2):
+        if a.rings[r, RG_KIND] == RING_FREE and dt > 0.0:
+            a.ring_state[r, RS_VX] = (a.ring_at[r, 0] - a.ring_state[r, RS_X]) / dt
+            a.ring_state[r, RS_VZ] = (a.ring_at[r, 1] - a.ring_state[r, RS_Z]) / dt
+            a.ring_state[r, RS_X] = a.ring_at[r, 0]
+            a.ring_state[r, RS_Z] = a.ring_at[r, 1]
+    ab.update_materials(a.pieces, sub.materials, sub.curves, sub.points, sub.material_state, a.piece_work)

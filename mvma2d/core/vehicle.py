@@ -25,6 +25,7 @@ import math
 import numpy as np
 
 from mvma2d.core._jit import helper, jit
+from mvma2d.core.layout import NQ, TH1, THN, UPPER_TORSO, X2, Z2
 from mvma2d.core.tables import bracket
 
 #: Columns of the ``out`` array of :func:`vehicle_motion`.
@@ -241,3 +242,16 @@ def vehicle_motion(times, x_time, x_accel, z_time, z_accel, pitch_time, pitch_ac
         out[k, THETA] = th
         out[k, OMEGA] = om
         out[k, ALPHA] = al
+
+
+@jit
+def relative_rates(q, qd, pos, vrow, vehicle, u):
+    """``u = qd - qd_v``: the rates relative to the linkage moving rigidly with the vehicle."""
+    w = vehicle[vrow, OMEGA]
+    for k in range(NQ):
+        u[k] = qd[k]
+    u[X2] -= vehicle[vrow, VX] + w * (pos[UPPER_TORSO, 1] - vehicle[vrow, Z])
+    u[Z2] -= vehicle[vrow, VZ] - w * (pos[UPPER_TORSO, 0] - vehicle[vrow, X])
+    for b in range(8):
+        u[TH1 + b] -= w
+    u[THN] -= w

@@ -359,7 +359,7 @@ class ThreeBeltSystem:
 
 @dataclass
 class BeltSegment:
-    """Card 711: one of the seven segments of the advanced belt system."""
+    """Card 718: one of the seven segments of the advanced belt system."""
 
     number: int = q(1, "count", "segment B1-B7")
     webbing: str = q("", "name", "webbing material")
@@ -371,7 +371,7 @@ class BeltSegment:
 
 @dataclass
 class InertiaReel:
-    """Card 713: an inertia reel at an anchor."""
+    """Card 720: an inertia reel at an anchor."""
 
     anchor: int = q(1, "count", "anchor 1-3 (the outboard lap anchor 4 cannot have a reel)")
     sensing: int = q(1, "switch", "1 vehicle-sensitive, 2 webbing-sensitive")
@@ -384,23 +384,27 @@ class InertiaReel:
 
 @dataclass
 class Ring:
-    """Card 712: a slip ring of the advanced belt system."""
+    """Card 719: a slip ring of the advanced belt system."""
 
     number: int = q(1, "count", "ring R1 (upper) or R2 (lower)")
     friction: float = q(0.0, "ratio", "coefficient of friction for webbing slipping through the ring")
     tolerance: float = q(0.0, "force", "force balance tolerance for a ring on a ring strap")
     iteration_limit: int = q(20, "count", "force balance iteration limit")
     largest_step: float = q(0.0, "length", "largest trial move of the ring per iteration")
+    x0: float = q(0.0, "length", "ring on a strap: x at the start time, vehicle frame")
+    z0: float = q(0.0, "length", "ring on a strap: z at the start time, vehicle frame")
+    friction_law: int = q(1, "switch", "1 normal-force friction (the tutorial's), 2 capstan")
 
 
 @dataclass
 class AdvancedBeltSystem:
-    """Cards 710-715: the seven-segment belt system of Module 9."""
+    """Cards 717-721: the seven-segment belt system of Module 9."""
 
     ring_types: list[int] = qlist(lambda: [0, 0], "switch", "ring type designation of R1, R2 (Figure 9-8); 0 no ring")
     anchor_types: list[int] = qlist(lambda: [0, 0, 0, 0], "switch", "anchor type designation of A1-A4 (Figure 9-7)")
-    interbelt_option: int = q(0, "switch", "torso pair: 0 independent, 1 normal-force friction, 2 force difference saturation, 3 percentage influence, 4 free slipping")
+    interbelt_option: int = q(0, "switch", "torso pair B1-B2: 0 independent, 1 normal-force friction, 2 force difference saturation, 3 percentage influence, 4 free slipping")
     webbing_measure: int = q(1, "switch", "webbing curves in 1 deflection, 2 strain")
+    lap_equalization: int = q(0, "switch", "lap pair B3-B4: 0 independent, 1 free slipping at the lap point")
     segments: list[BeltSegment] = qlist(list, "none", "belt segments present")
     rings: list[Ring] = qlist(list, "none", "slip rings")
     reels: list[InertiaReel] = qlist(list, "none", "inertia reels")
@@ -560,7 +564,7 @@ class Deck:
     initial: InitialConditions = qlist(InitialConditions, "none", "cards 301-304")
     belt_anchors: list[float] = qlist(_zeros(8), "length", "card 501: A1 x, z, A2 x, z (lap), A3 x, z (upper harness), A4 x, z (lower harness) in the vehicle frame")
     three_belt: ThreeBeltSystem | None = q(None, "none", "cards 218, 501, 701-703")
-    advanced_belt: AdvancedBeltSystem | None = q(None, "none", "cards 710-715 (with 501)")
+    advanced_belt: AdvancedBeltSystem | None = q(None, "none", "cards 717-721 (with 501)")
     airbag: Airbag | None = q(None, "none", "cards 901-909")
     steering: SteeringColumn | None = q(None, "none", "card 801")
     vehicle: VehicleMotion = qlist(VehicleMotion, "none", "cards 601-604")

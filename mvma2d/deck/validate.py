@@ -16,6 +16,7 @@ import numpy as np
 
 from mvma2d.deck import model as m
 from mvma2d.deck import units
+from mvma2d.deck.belt_topology import topology_issues
 from mvma2d.deck.structure import check_structure
 from mvma2d.errors import DeckIssue
 
@@ -355,7 +356,7 @@ class _Checker:
             self.add(f"belt system switch {c.belt_system} asks for the three-belt system, but cards 701-703 are "
                      "missing", ("card", 102), 102, 1)
         if c.belt_system == 3 and d.advanced_belt is None:
-            self.add("belt system switch 3 asks for the advanced belt system, but card 710 is missing",
+            self.add("belt system switch 3 asks for the advanced belt system, but card 717 is missing",
                      ("card", 102), 102, 1)
         if c.belt_system == 0 and (d.three_belt is not None or d.advanced_belt is not None):
             self.warn("belt cards are present but card 102 field 1 is 0: no belt forces will be computed "
@@ -374,14 +375,39 @@ class _Checker:
             if tb.lower_link not in (2, 3, 4):
                 self.add(f"lower harness link {tb.lower_link}: expected a torso link 2, 3 or 4", ("card", 702), 702, 7)
         if d.advanced_belt is not None:
-            for k, seg in enumerate(d.advanced_belt.segments):
+            ab = d.advanced_belt
+            numbers = [seg.number for seg in ab.segments]
+            for k, seg in enumerate(ab.segments):
                 if not 1 <= seg.number <= 7:
-                    self.add(f"advanced belt segment number {seg.number}: expected 1-7", (711, k), 711, 3)
-                self.material_ref(seg.webbing, "webbing", f"belt segment B{seg.number}", (711, k), 711, 1)
-            for k, reel in enumerate(d.advanced_belt.reels):
+                    self.add(f"advanced belt segment number {seg.number}: expected 1-7", (718, k), 718, 3)
+                elif numbers.index(seg.number) != k:
+                    self.add(f"segment B{seg.number} has a second card 718", (718, k), 718, 3)
+                self.material_ref(seg.webbing, "webbing", f"belt segment B{seg.number}", (718, k), 718, 1)
+            for k, reel in enumerate(ab.reels):
                 if not 1 <= reel.anchor <= 3:
                     self.add(f"inertia reel at anchor {reel.anchor}: expected 1-3 (the outboard lap anchor 4 "
-                             "cannot have one)", (713, k), 713, 1)
+                             "cannot have one)", (720, k), 720, 1)
+            for k, ring in enumerate(ab.rings):
+                if ring.number not in (1, 2):
+                    self.add(f"slip ring number {ring.number}: expected 1 (R1) or 2 (R2)", (719, k), 719, 1)
+                if ring.friction_law not in (1, 2):
+                    self.add(f"ring friction law {ring.friction_law}: expected 1 normal force, 2 capstan", (719, k),
+                             719, 8)
+                if ring.friction < 0.0 or ring.tolerance < 0.0 or ring.largest_step < 0.0 or ring.iteration_limit < 0:
+                    self.add("slip ring: friction, tolerance, iteration limit and largest step cannot be negative",
+                             (719, k), 719, 2)
+            if ab.webbing_measure not in (1, 2):
+                self.add("webbing measure: expected 1 (deflection) or 2 (strain)", ("card", 717), 717, 8)
+            if ab.interbelt_option not in (0, 1, 2, 3, 4):
+                self.add(f"interbelt option {ab.interbelt_option}: expected 0-4", ("card", 717), 717, 7)
+            if ab.interbelt_option == 3 and ab.influencing_belt not in (1, 2):
+                self.add(f"influencing belt {ab.influencing_belt}: expected 1 (B1) or 2 (B2)", ("card", 721), 721, 4)
+            if ab.interbelt_option == 1 and min(ab.static_friction, ab.sliding_friction) < 0.0:
+                self.add("interbelt friction coefficients cannot be negative", ("card", 721), 721, 1)
+            if ab.lap_equalization not in (0, 1):
+                self.add(f"lap equalization {ab.lap_equalization}: expected 0 or 1", ("card", 717), 717, 9)
+            for message, where, card, fld in topology_issues(ab):
+                self.add(message, where, card, fld)
         if c.airbag and d.airbag is None:
             self.add("airbag switch is on but cards 901-909 are missing", ("card", 102), 102, 2)
         if d.airbag is not None:

@@ -419,35 +419,71 @@ _card(702, "three-belt lap webbing and lower harness", "belts", [
 _card(703, "three-belt harness webbings", "belts", [
     F(1, "upper_webbing", NAME, "confirmed", "name"), F(5, "lower_webbing", NAME, "inferred", "name"),
 ], extra=("three_belt",))
-_card(710, "advanced belt system design", "belts", [
-    F(1, "ring_types[0]", INTEGER, "defined", "switch"), F(2, "ring_types[1]", INTEGER, "defined", "switch"),
-    F(3, "anchor_types[0]", INTEGER, "defined", "switch"), F(4, "anchor_types[1]", INTEGER, "defined", "switch"),
-    F(5, "anchor_types[2]", INTEGER, "defined", "switch"), F(6, "anchor_types[3]", INTEGER, "defined", "switch"),
-    F(7, "interbelt_option", INTEGER, "defined", "switch"), F(8, "webbing_measure", INTEGER, "defined", "switch"),
-], status="defined", extra=("advanced_belt",))
-_card(711, "advanced belt segment", "belts", [
+for _n in range(710, 717):
+    _card(_n, "not defined", "belts", [], status="defined",
+          note="Figure 1-25 lists 702-716 under Module 6-1 (materials): the original seems to keep the belts' "
+               "material cards here (perhaps the attachment links' materials, SPEC 1.8); mvma2d leaves them free "
+               "and keeps its own advanced belt cards at 717-721.")
+_card(717, "advanced belt system design", "belts", [
+    F(1, "ring_types[0]", INTEGER, "defined", "switch", "R1, Figure 9-8: 0 none, 1 junction of independent "
+      "straps, 2 B1-B7 slips freely, 3 with friction"),
+    F(2, "ring_types[1]", INTEGER, "defined", "switch", "R2: the same for B2-B3"),
+    F(3, "anchor_types[0]", INTEGER, "defined", "switch", "A1, Figure 9-7: 0 no belt, 1 fixed (B6), 2 inertia "
+      "reel (B6), 3 R1 fixed here"),
+    F(4, "anchor_types[1]", INTEGER, "defined", "switch", "A2: 0, 1 or 2 for B5, 3 R2 fixed here"),
+    F(5, "anchor_types[2]", INTEGER, "defined", "switch", "A3: 0, 1 or 2 for B7, 3 R1 (a junction) fixed here"),
+    F(6, "anchor_types[3]", INTEGER, "defined", "switch", "A4: 0, or 1 for B4 (no reel)"),
+    F(7, "interbelt_option", INTEGER, "defined", "switch", "B1-B2: 0 independent, 1 normal-force friction, "
+      "2 force difference saturation, 3 percentage influence, 4 free slipping (force equalization)"),
+    F(8, "webbing_measure", INTEGER, "defined", "switch", "1 deflection, 2 strain"),
+    F(9, "lap_equalization", INTEGER, "defined", "switch", "B3-B4: 0 independent, 1 free slipping at the lap "
+      "point"),
+], status="defined", extra=("advanced_belt",),
+    note="Module 9 gives the advanced system's options but no card layout, numbers or example: cards 717-721 "
+         "are mvma2d's (SPEC 2.4). Decisions (defined): ring type 2 is free slipping and 3 friction; a ring on a "
+         "strap is massless, placed by a Newton force balance from its last place (card 719: tolerance, "
+         "iteration limit, largest step, start place); friction (ring type 3, interbelt option 1) keeps each "
+         "side's webbing history and moves webbing between them once per accepted step until the excess over "
+         "sliding friction mu |T_j u_j + T_k u_k| is zero; an unlocked reel pays out at zero tension and locks, "
+         "taut, at the end of the first accepted step past its trigger; a segment of a piece prints the piece's "
+         "elongation; ring equilibrium tension is the pull of a ring's segments other than its strap; failure "
+         "only through the loading curve (slide 9-5). Blank ring controls: 0.1 N, 20 iterations, 1 in.")
+_card(718, "advanced belt segment", "belts", [
     F(1, "webbing", NAME, "defined", "name"), F(3, "number", INTEGER, "defined", "count"),
-    F(4, "out_of_plane_length", NUMBER, "defined", _L), F(5, "slack", NUMBER, "defined", _L),
-    F(6, "link", INTEGER, "defined", "count"), F(7, "attachment[0]", NUMBER, "defined", _L),
-    F(8, "attachment[1]", NUMBER, "defined", _L),
+    F(4, "out_of_plane_length", NUMBER, "defined", _L, "slide 9-3: the out-of-plane length replaces the "
+      "unstretched length"),
+    F(5, "slack", NUMBER, "defined", _L, "negative: pretension"),
+    F(6, "link", INTEGER, "defined", "count", "B1-B4: the torso link (2, 3 or 4) of the body end"),
+    F(7, "attachment[0]", NUMBER, "defined", _L, "xi from the link's proximal joint"),
+    F(8, "attachment[1]", NUMBER, "defined", _L, "zeta, positive toward the front of the body (slide 9-4)"),
 ], repeat=True, status="defined")
-_card(712, "slip ring", "belts", [
-    F(1, "number", INTEGER, "defined", "count"), F(2, "friction", NUMBER, "defined", "ratio"),
-    F(3, "tolerance", NUMBER, "defined", "force"), F(4, "iteration_limit", INTEGER, "defined", "count"),
-    F(5, "largest_step", NUMBER, "defined", _L),
-], repeat=True, status="defined", note="The ring type comes from card 710.")
-_card(713, "inertia reel", "belts", [
-    F(1, "anchor", INTEGER, "defined", "count"), F(2, "sensing", INTEGER, "defined", "switch"),
-    F(3, "lock_time", NUMBER, "defined", "time"), F(4, "acceleration_limit", NUMBER, "defined", "g_ratio"),
-    F(5, "pitch_limit", NUMBER, "defined", "angle"), F(6, "feedout_rate_limit", NUMBER, "defined", "velocity"),
-    F(7, "feedout_acceleration_limit", NUMBER, "defined", "acceleration"),
+_card(719, "slip ring", "belts", [
+    F(1, "number", INTEGER, "defined", "count", "1 R1, 2 R2"),
+    F(2, "friction", NUMBER, "defined", "ratio", "ring type 3: one coefficient for webbing slipping through it"),
+    F(3, "tolerance", NUMBER, "defined", "force", "ring on a strap: force balance tolerance; blank 0.1 N"),
+    F(4, "iteration_limit", INTEGER, "defined", "count", "blank 20"),
+    F(5, "largest_step", NUMBER, "defined", _L, "largest move per iteration; blank 1 in (25.4 mm)"),
+    F(6, "x0", NUMBER, "defined", _L, "ring on a strap: its place at the start time, vehicle frame"),
+    F(7, "z0", NUMBER, "defined", _L),
+    F(8, "friction_law", INTEGER, "defined", "switch", "1 normal force (the tutorial's), 2 capstan"),
+], repeat=True, status="defined", note="The ring type comes from card 717.")
+_card(720, "inertia reel", "belts", [
+    F(1, "anchor", INTEGER, "defined", "count", "1 (B6), 2 (B5) or 3 (B7); its anchor type must be 2"),
+    F(2, "sensing", INTEGER, "defined", "switch", "1 vehicle-sensitive, 2 webbing-sensitive"),
+    F(3, "lock_time", NUMBER, "defined", "time", "positive: locks then, whatever the limits"),
+    F(4, "acceleration_limit", NUMBER, "defined", "g_ratio", "inertial acceleration at the anchor; 0 none"),
+    F(5, "pitch_limit", NUMBER, "defined", "angle", "0 none"),
+    F(6, "feedout_rate_limit", NUMBER, "defined", "velocity", "0 none"),
+    F(7, "feedout_acceleration_limit", NUMBER, "defined", "acceleration", "0 none"),
 ], repeat=True, status="defined")
-_card(714, "interbelt influence", "belts", [
+_card(721, "interbelt influence", "belts", [
     F(1, "static_friction", NUMBER, "defined", "ratio"), F(2, "sliding_friction", NUMBER, "defined", "ratio"),
-    F(3, "saturation_difference", NUMBER, "defined", "force"), F(4, "influencing_belt", INTEGER, "defined", "count"),
-    F(5, "influence_fraction", NUMBER, "defined", "ratio"), F(6, "influence_bound", NUMBER, "defined", "force"),
+    F(3, "saturation_difference", NUMBER, "defined", "force"),
+    F(4, "influencing_belt", INTEGER, "defined", "count", "1 B1, 2 B2"),
+    F(5, "influence_fraction", NUMBER, "defined", "ratio", "of either sign"),
+    F(6, "influence_bound", NUMBER, "defined", "force", "largest adjustment; 0 unbounded"),
 ], status="defined", extra=("advanced_belt",))
-for _n in range(715, 724):
+for _n in range(722, 724):
     _card(_n, "not defined", "belts", [], status="defined",
           note="Within Module 9's card range 701-723; the tutorial gives no content and mvma2d defines none.")
 

@@ -171,9 +171,9 @@ class _Writer:
                 self.simple(n, d.three_belt, always=True)
         if d.advanced_belt is not None:
             ab = d.advanced_belt
-            self.simple(710, ab, always=True)
-            self.simple(714, ab)
-            for n, items in ((711, ab.segments), (712, ab.rings), (713, ab.reels)):
+            self.simple(717, ab, always=True)
+            self.simple(721, ab)
+            for n, items in ((718, ab.segments), (719, ab.rings), (720, ab.reels)):
                 for i, obj in enumerate(items):
                     self.card(n, self.fields_from(LAYOUTS[n], obj, str(i)))
         self.materials("webbing")

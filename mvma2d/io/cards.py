@@ -474,9 +474,9 @@ class _Reader:
             self._bind_keyed(raw, lay, dict(values, name=name), reserved, d.regions, m.Region, "region")
         elif n in (409, 410, 411):
             self._bind_segment(raw, lay, values, reserved)
-        elif n in (412, 106, 711, 712, 713, 1300, 1401):
-            cls = {412: m.FrictionPair, 106: m.Interaction, 711: m.BeltSegment, 712: m.Ring,
-                   713: m.InertiaReel, 1300: m.TypeAComparison, 1401: m.TypeBComparison}[n]
+        elif n in (412, 106, 718, 719, 720, 1300, 1401):
+            cls = {412: m.FrictionPair, 106: m.Interaction, 718: m.BeltSegment, 719: m.Ring,
+                   720: m.InertiaReel, 1300: m.TypeAComparison, 1401: m.TypeBComparison}[n]
             items = self._list_for(n, create=True)
             obj = cls()
             for attr, v in values.items():
@@ -514,7 +514,7 @@ class _Reader:
         if d.advanced_belt is None and create:
             d.advanced_belt = m.AdvancedBeltSystem()
         belt = d.advanced_belt
-        return {711: belt.segments, 712: belt.rings, 713: belt.reels}[n]
+        return {718: belt.segments, 719: belt.rings, 720: belt.reels}[n]
 
     def _target(self, n, create=False):
         d = self.deck

@@ -14,18 +14,20 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from mvma2d.core import advanced_belts as ab
 from mvma2d.core import belts as cb
 from mvma2d.core import layout as L
 from mvma2d.core import linkage as cl
 from mvma2d.deck import units
+from mvma2d.deck.belt_topology import SEGMENT_NAMES
 from mvma2d.deck.model import Deck
 from mvma2d.errors import DeckIssue
+from mvma2d.pack.advanced_belts import PROXIMAL_JOINT, AdvancedBeltArrays, pack_advanced_belts
+from mvma2d.pack.advanced_belts import geometry as advanced_geometry
 from mvma2d.pack.materials import MaterialArrays, pack_materials, webbing_in_strain
 
 #: the belts in BELT_* order, as the output pages name them (Figure 13-33: "UPPER TORSO BELT")
 BELT_NAMES = ("lap belt", "upper torso belt", "lower torso belt")
-#: proximal joint of each torso link (link number 2, 3, 4 of the tutorial)
-PROXIMAL_JOINT = {2: cl.J_LOWER_NECK, 3: cl.J_UPPER_SPINE, 4: cl.J_LOWER_SPINE}
 #: where each belt's fields are: (length, slack) card and fields, attachment card and first field
 _CARDS = {L.BELT_LAP: ((701, 1, 2), (218, 1)), L.BELT_UPPER: ((701, 3, 4), (218, 6)),
           L.BELT_LOWER: ((702, 5, 6), (218, 8))}
@@ -33,32 +35,55 @@ _CARDS = {L.BELT_LAP: ((701, 1, 2), (218, 1)), L.BELT_UPPER: ((701, 3, 4), (218,
 
 @dataclass
 class BeltModel:
-    """The packed three-belt system, SI."""
+    """The packed belt system, SI: the three-belt system's ``params`` or the ``advanced`` arrays, and
+    what each belt page (``core.layout.N_BELT_PAGE``: a belt, or a segment B1-B7) is."""
 
+    system: int                 # card 102 field 1
     params: np.ndarray          # (N_BELT, N_BELT_PARAM), core.layout BT_*
     webbing: MaterialArrays     # the webbing materials
-    materials: list[str]        # each belt's webbing name ("" when off)
-    out_of_plane: np.ndarray    # (N_BELT,) the constant out-of-plane part of each length [m]
+    advanced: AdvancedBeltArrays
+    names: list[str]            # each page's name ("" when off): BELT_NAMES or SEGMENT_NAMES
+    materials: list[str]        # each page's webbing name
+    bodies: list[int]           # each page's body (0-7) with the body end, -1 none
+    lengths: np.ndarray         # (N_BELT_PAGE,) unstretched three-dimensional length of its webbing [m]
+    out_of_plane: np.ndarray    # (N_BELT_PAGE,) the constant out-of-plane part of each length [m]
 
     @property
     def active(self) -> list[int]:
-        """The belts simulated (BELT_* numbers)."""
-        return [b for b in range(L.N_BELT) if self.params[b, L.BT_ON] != 0.0]
+        """The belt pages simulated."""
+        return [b for b in range(L.N_BELT_PAGE) if self.names[b]]
 
 
-def belt_model(deck: Deck, q0: np.ndarray, linkage: np.ndarray, vehicle0: np.ndarray) -> BeltModel:
-    """Pack the three-belt system (card 102 field 1 = 1: the lap belt; 2: with the harness).
+def belt_model(deck: Deck, q0: np.ndarray, linkage: np.ndarray, vehicle0: np.ndarray,
+               gravity: float = 9.80665) -> BeltModel:
+    """Pack the belt system: card 102 field 1 = 1 the lap belt, 2 the three belts, 3 the advanced system.
 
-    ``vehicle0`` is the vehicle motion at the start time (``core.vehicle`` columns). The belts'
-    rows of the applied force record (``BT_APPLIED``) are set by ``Model.submodels``.
+    ``vehicle0`` is the vehicle motion at the start time (``core.vehicle`` columns), ``gravity``
+    [m/s^2] the deck's g (inertia reel limits). The pages' rows of the applied force record are set
+    by ``Model.submodels``.
     """
-    params = np.zeros((L.N_BELT, L.N_BELT_PARAM))
     webbing = pack_materials(deck, "webbing")
-    names = [""] * L.N_BELT
-    tb = deck.three_belt
     switch = deck.controls.belt_system
+    out = BeltModel(switch, np.zeros((L.N_BELT, L.N_BELT_PARAM)), webbing, AdvancedBeltArrays.empty(),
+                    [""] * L.N_BELT_PAGE, [""] * L.N_BELT_PAGE, [-1] * L.N_BELT_PAGE, np.ones(L.N_BELT_PAGE),
+                    np.zeros(L.N_BELT_PAGE))
+    if switch == 3 and deck.advanced_belt is not None:
+        adv, names = pack_advanced_belts(deck, q0, linkage, vehicle0, webbing, gravity)
+        out.advanced = adv
+        for s in adv.present:
+            g = int(adv.segments[s, L.SG_PIECE])
+            out.names[s] = SEGMENT_NAMES[s]
+            out.materials[s] = names[s]
+            body_end = adv.segments[s, L.SG_APPLIED] >= 0.0
+            out.bodies[s] = int(adv.segments[s, L.SG_END + L.N_END + L.EN_A]) if body_end else -1
+            out.lengths[s] = adv.pieces[g, L.PC_LENGTH]
+            out.out_of_plane[s] = adv.segments[s, L.SG_LENGTH] - adv.segments[s, L.SG_SLACK] \
+                - adv.segments[s, L.SG_DISTANCE0]
+        return out
+    tb = deck.three_belt
     if tb is None or switch not in (1, 2):
-        return BeltModel(params, webbing, names, np.zeros(L.N_BELT))
+        return out
+    params = out.params
     length = units.to_si("length", deck.controls.units)
     force = units.to_si("force", deck.controls.units)
     time = units.to_si("time", deck.controls.units)
@@ -96,9 +121,12 @@ def belt_model(deck: Deck, q0: np.ndarray, linkage: np.ndarray, vehicle0: np.nda
         cl.point(int(p[L.BT_BASE]), int(p[L.BT_BODY]), p[L.BT_XI], p[L.BT_ZETA], q0, np.zeros(L.NQ), pos, jac,
                  gam, r, J, g)
         p[L.BT_DISTANCE0] = cb.belt_span(params, b, vehicle, 0, r[0], r[1])[0]
-        names[b] = material
-    out_of_plane = params[:, L.BT_LENGTH] - params[:, L.BT_SLACK] - params[:, L.BT_DISTANCE0]
-    return BeltModel(params, webbing, names, np.where(params[:, L.BT_ON] != 0.0, out_of_plane, 0.0))
+        out.names[b] = BELT_NAMES[b]
+        out.materials[b] = material
+        out.bodies[b] = link - 1
+        out.lengths[b] = p[L.BT_LENGTH]
+        out.out_of_plane[b] = p[L.BT_LENGTH] - p[L.BT_SLACK] - p[L.BT_DISTANCE0]
+    return out
 
 
 def belt_issues(deck: Deck, belts: BeltModel) -> list[DeckIssue]:
@@ -109,6 +137,21 @@ def belt_issues(deck: Deck, belts: BeltModel) -> list[DeckIssue]:
     length = units.to_si("length", system)
     unit = units.label("length", system)
     issues = []
+    if belts.system == 3:
+        adv = deck.advanced_belt
+        index = {seg.number: k for k, seg in enumerate(adv.segments)}
+        for s in belts.active:
+            seg = adv.segments[index[s + 1]]
+            name = belts.names[s]
+            if seg.out_of_plane_length < 0.0:
+                issues.append(DeckIssue(f"{name}: its out-of-plane length (card 718 field 4) cannot be negative, got "
+                                        f"{seg.out_of_plane_length:.4g} {unit}", card=718, field=4))
+            elif belts.advanced.segments[s, L.SG_LENGTH] <= 0.0:
+                issues.append(DeckIssue(
+                    f"{name}: its slack {seg.slack:.4g} {unit} (card 718 field 5) leaves no unstretched length: the "
+                    f"in-plane length at the start is {belts.advanced.segments[s, L.SG_DISTANCE0] / length:.4g} "
+                    f"{unit}", card=718, field=5))
+        return issues
     for b in belts.active:
         (card, f_length, f_slack), (attach_card, attach_field) = _CARDS[b]
         p = belts.params[b]
@@ -132,18 +175,31 @@ def belt_issues(deck: Deck, belts: BeltModel) -> list[DeckIssue]:
 class BeltRoute:
     """One belt's geometry for a posture (inertial, SI)."""
 
-    name: str               # BELT_NAMES
-    points: np.ndarray      # (2, 2) anchor, attachment; the lap belt (3, 2): A1, attachment, A2
+    name: str               # its page name (BELT_NAMES, SEGMENT_NAMES)
+    points: np.ndarray      # (2, 2) anchor (or ring), attachment (or ring); the lap belt (3, 2): A1, attachment, A2
     in_plane: float         # in-plane length [m]
     out_of_plane: float     # the constant out-of-plane part [m]
-    elongation: float       # beyond the unstretched length [m]; negative while slack
+    elongation: float       # of its webbing beyond the unstretched length [m]; negative while slack
 
 
-def belt_routes(belts: BeltModel, linkage: np.ndarray, q: np.ndarray, vehicle_row: np.ndarray) -> list[BeltRoute]:
+def belt_routes(belts: BeltModel, linkage: np.ndarray, q: np.ndarray, vehicle_row: np.ndarray,
+                rings: np.ndarray | None = None) -> list[BeltRoute]:
     """Route each simulated belt for the coordinates ``q`` (inertial) and the vehicle state
     ``vehicle_row`` (``core.vehicle`` columns): anchor to attachment point (and on to the second
-    anchor for the lap belt), with its in-plane length and elongation."""
+    anchor for the lap belt), with its in-plane length and elongation. For the advanced system,
+    each segment between its ends, the rings at ``rings`` (2, 2; vehicle frame, as recorded in
+    ``EL_RING``; default their start places); the elongation is its piece's without slip."""
     q = np.ascontiguousarray(q, dtype=np.float64)
+    if belts.system == 3:
+        adv = belts.advanced
+        work = advanced_geometry(adv, q, linkage, vehicle_row, rings)
+        delta = np.zeros(L.N_SEGMENT)
+        for s in adv.present:
+            delta[int(adv.segments[s, L.SG_PIECE])] += (work[s, ab.SW_LENGTH] - adv.segments[s, L.SG_DISTANCE0]
+                                                        - adv.segments[s, L.SG_SLACK])
+        return [BeltRoute(belts.names[s], work[s, ab.SW_X0:ab.SW_Z1 + 1].reshape(2, 2).copy(),
+                          float(work[s, ab.SW_LENGTH]), float(belts.out_of_plane[s]),
+                          float(delta[int(adv.segments[s, L.SG_PIECE])])) for s in adv.present]
     pos, jac, gam = np.empty((cl.NP, 2)), np.zeros((cl.NP, 2, L.NQ)), np.empty((cl.NP, 2))
     cl.kinematics(linkage, q, np.zeros(L.NQ), pos, jac, gam)
     r, J, g = np.empty(2), np.empty((2, L.NQ)), np.empty(2)

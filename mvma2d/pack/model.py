@@ -10,6 +10,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from mvma2d.core import advanced_belts as cab
 from mvma2d.core import integrate as ci
 from mvma2d.core import layout as L
 from mvma2d.core import linkage as cl
@@ -19,7 +20,7 @@ from mvma2d.core import vehicle as cv
 from mvma2d.core.contact import FRICTION_RAMP_LIMIT
 from mvma2d.deck import units
 from mvma2d.deck.model import MUSCLE_SITES, Deck, Muscle, Table
-from mvma2d.pack.belts import BELT_NAMES, BeltModel, belt_model
+from mvma2d.pack.belts import BeltModel, belt_model
 from mvma2d.pack.contacts import ContactModel, contact_model
 
 STANDARD_GRAVITY = {units.ENGLISH: 32.174, units.METRIC: 9.80665}  # ft/s^2, m/s^2 (slide 12-7)
@@ -102,8 +103,10 @@ def applied_forces(contacts: ContactModel, head_force: bool, belts: BeltModel) -
         interaction.append(-1)
         reaction.append(False)
     for b in belts.active:
-        source.append(BELT_NAMES[b])
-        body.append(int(belts.params[b, L.BT_BODY]))
+        if belts.bodies[b] < 0:
+            continue   # a ring strap or upper anchor belt: no body end
+        source.append(belts.names[b])
+        body.append(belts.bodies[b])
         ellipse.append(-1)
         interaction.append(-1)
         reaction.append(False)
@@ -168,7 +171,13 @@ class Model:
         head_row = applied.source.index("head force") if "head force" in applied.source else 0
         b = self.belts
         for belt in b.active:
-            b.params[belt, L.BT_APPLIED] = applied.source.index(BELT_NAMES[belt])
+            if b.system == 3:
+                if b.bodies[belt] >= 0:
+                    b.advanced.segments[belt, L.SG_APPLIED] = applied.source.index(b.names[belt])
+            else:
+                b.params[belt, L.BT_APPLIED] = applied.source.index(b.names[belt])
+        adv = b.advanced
+        piece_state, link_state, ring_state, reel_state = adv.initial_state()
         return ci.Submodels(
             contacts=sm.Contacts(c.ellipses, c.segments, c.motion, c.motion_start, c.pairs, c.body_pairs,
                                  c.friction, c.materials, c.curves, c.points, c.controls,
@@ -180,9 +189,16 @@ class Model:
             neck=sm.Neck(f.neck, muscles),
             shoulder=sm.Shoulder(f.shoulder, np.zeros(L.N_SHOULDER_STATE), muscles),
             head_force=sm.HeadForce(f.head, f.head_time, f.head_value, f.head_start, head_row),
-            belts=sm.Belts(b.params, b.webbing.materials, b.webbing.curves, b.webbing.points,
-                           np.full((L.N_BELT, L.N_BELT_STATE), -1.0), np.zeros((L.N_BELT, cmat.N_MATERIAL_STATE)),
-                           len(b.active)))
+            belts=sm.Belts(b.system, b.params, b.webbing.materials, b.webbing.curves, b.webbing.points,
+                           np.full((L.N_BELT, L.N_BELT_STATE), -1.0),
+                           np.zeros((L.N_BELT_PAGE, cmat.N_MATERIAL_STATE)), len(b.active),
+                           sm.AdvancedBelts(adv.segments, adv.pieces, adv.links, adv.rings, adv.reels,
+                                            piece_state, link_state, ring_state, reel_state, np.zeros((2, 2)),
+                                            np.zeros((L.N_SEGMENT, cab.N_BODY_WORK)),
+                                            np.zeros((L.N_SEGMENT, 2, L.NQ)),
+                                            np.zeros((L.N_SEGMENT, cab.N_SEGMENT_WORK)),
+                                            np.zeros((L.N_SEGMENT, cab.N_PIECE_WORK)),
+                                            np.zeros((4, cab.N_NEWTON_COLUMNS)))))
 
 
 def gravity_si(deck: Deck) -> float:
@@ -440,7 +456,7 @@ def pack(deck: Deck) -> Model:
     forces.joints[:, L.J_THRESHOLD] = stable_friction_thresholds(linkage, forces.joints, q0, tc.step)
     vehicle0 = vehicle_at(vehicle, tc, np.array([tc.start]))[0]
     contacts = contact_model(deck, q0, linkage, vehicle0, math.hypot(vehicle.vx0, vehicle.vz0), tc.step)
-    belts = belt_model(deck, q0, linkage, vehicle0)
+    belts = belt_model(deck, q0, linkage, vehicle0, gravity_si(deck))
     return Model(gravity_si(deck), tc, vehicle, linkage, q0, qd0, forces, contacts, belts)
 
 

@@ -152,8 +152,10 @@ def display_length_unit(deck) -> tuple[float, str, float]:
     return metres, units.label("length", system), units.to_si("length", deck.controls.units) / metres
 
 
-def geometry(model, q: np.ndarray, vehicle_row: np.ndarray, time_s: float, length_unit: float) -> Geometry:
-    """The posture for coordinates ``q`` and the vehicle state ``vehicle_row`` (SI, inertial) at ``time_s``.
+def geometry(model, q: np.ndarray, vehicle_row: np.ndarray, time_s: float, length_unit: float,
+             rings: np.ndarray | None = None) -> Geometry:
+    """The posture for coordinates ``q`` and the vehicle state ``vehicle_row`` (SI, inertial) at ``time_s``,
+    the advanced belt system's rings at ``rings`` (2, 2; vehicle frame, as recorded).
 
     The one place that turns a state into what the figures draw (also :mod:`mvma2d.plot.stick`).
     """
@@ -184,7 +186,7 @@ def geometry(model, q: np.ndarray, vehicle_row: np.ndarray, time_s: float, lengt
         ends = frames.relative_position(vehicle, np.array([[[xa, za], [xb, zb]]]))[0] / length_unit
         segments.append((int(c.segments[g, L.SG_REGION]), ends))
     belts = [(route.name, frames.relative_position(vehicle, route.points[None])[0] / length_unit)
-             for route in belt_routes(model.belts, model.linkage, q, v)]
+             for route in belt_routes(model.belts, model.linkage, q, v, rings)]
     return Geometry(round(time_s * 1e3, 6), rel, ellipses, segments, belts)
 
 
@@ -338,8 +340,13 @@ def result_geometries(result, times_ms=None) -> list[Geometry]:
     out = []
     for t in list(times_ms)[:MAX_FRAMES]:
         row = int(np.argmin(np.abs(t_ms - t)))
-        out.append(geometry(model, q[row], result.vehicle[row], float(result.time[row]), metres))
+        out.append(geometry(model, q[row], result.vehicle[row], float(result.time[row]), metres, ring_places(result, row)))
     return out
+
+
+def ring_places(result, row: int) -> np.ndarray:
+    """The advanced belt system's rings (2, 2) recorded at output ``row``, vehicle frame [m]."""
+    return result.histories["elements"][row, L.EL_RING:L.EL_RING + 4].reshape(2, 2)
 
 
 def printer_plot(result, times_ms=None, *, width: int | None = None, height: int | None = None) -> list[str]:

@@ -21,7 +21,7 @@ from matplotlib.patches import Ellipse
 from mvma2d.core import layout as L
 from mvma2d.core import linkage as cl
 from mvma2d.deck import units
-from mvma2d.plot.printer_plot import Geometry, display_length_unit, geometry
+from mvma2d.plot.printer_plot import Geometry, display_length_unit, geometry, ring_places
 from mvma2d.results import frames
 
 #: link lines as point pairs; the lower leg and arm end at twice their centre of mass
@@ -142,7 +142,7 @@ class _Frames:
         if row not in self._geometries:   # limits and drawing both need it: build it once
             r = self.result
             self._geometries[row] = geometry(self.model, r.histories["q"][row], r.vehicle[row],
-                                             float(r.time[row]), self.metres)
+                                             float(r.time[row]), self.metres, ring_places(r, row))
         return self._geometries[row]
 
     def arrows(self, row: int) -> list:

@@ -30,10 +30,9 @@ from typing import NamedTuple
 import numpy as np
 import pandas as pd
 
-from mvma2d.core import integrate as ci
 from mvma2d.core import layout as L
 from mvma2d.core import linkage as cl
-from mvma2d.pack import BELT_NAMES
+from mvma2d.core.vehicle import relative_rates
 from mvma2d.results.occupant import JOINTS, RunView
 
 #: the residual fraction of the energy put in above which a run's step is called too large
@@ -96,7 +95,7 @@ def kinetic_energies(linkage: np.ndarray, q: np.ndarray, qd: np.ndarray, vehicle
     for row in range(n):
         cl.kinematics(linkage, q[row], qd[row], pos, jac, gam)
         cl.assemble(linkage, jac, gam, qd[row], M, h)
-        ci.relative_rates(q[row], qd[row], pos, row, vehicle, u)
+        relative_rates(q[row], qd[row], pos, row, vehicle, u)
         rel[row] = 0.5 * u @ M @ u
         total[row] = 0.5 * qd[row] @ M @ qd[row]
         potential[row] = -linkage[L.P_GRAVITY] * masses @ pos[:, 1]  # z is down
@@ -124,8 +123,10 @@ def energy_account(result) -> EnergyAccount:
     absorbed["neck"] = e[:, L.E_NECK_DAMPER]
     elements["shoulder"] = -e[:, L.E_SHOULDER_WORK]
     absorbed["shoulder"] = e[:, L.E_SHOULDER_DAMPER]
-    for b in run.model.belts.active:
-        elements[BELT_NAMES[b]] = e[:, L.E_BELT + b]
+    belts = run.model.belts
+    for b in belts.active:
+        if belts.bodies[b] >= 0:   # a segment without a body end does no work on the occupant
+            elements[belts.names[b]] = e[:, L.E_BELT + b]
     contacts: dict[str, list[int]] = {}
     for k, (ellipse, against, _segment) in enumerate(run.model.contacts.interaction_names()):
         contacts.setdefault(f"{ellipse} on {against}", []).append(k)
