@@ -18,8 +18,8 @@
 #
 # mvma2d simulates the **three-belt system** (card 102 field 1 = 1 or 2): a one-piece lap belt
 # sliding freely through its point on the lower torso, and upper and lower torso harness straps,
-# each webbing a Module 6 material. The advanced seven-segment system (field 1 = 3, rings and
-# inertia reels) is read and checked but not simulated yet: `simulate` says so.
+# each webbing a Module 6 material, and the **advanced belt system** (field 1 = 3): seven
+# segments, slip rings, friction, interbelt options and inertia reels (the last section).
 #
 # ## The tutorial's belt systems
 #
@@ -51,7 +51,7 @@ from IPython.display import display
 
 import mvma2d
 from mvma2d.core import materials as cm
-from mvma2d.deck.model import BODY_NAMES
+from mvma2d.deck.model import BODY_NAMES, Ring
 from mvma2d.pack import belt_routes, pack, vehicle_at
 from mvma2d.plot import stick
 from mvma2d.plot.belts import plot_belts
@@ -210,3 +210,61 @@ display(sweep)
 assert sweep["peak tension [lb]"].is_monotonic_increasing
 assert sweep["largest elongation [in]"].is_monotonic_decreasing
 assert abs(sweep.loc[1500.0, "peak tension [lb]"] - 1584.1) < 1.0      # Example 2 itself
+
+# %% [markdown]
+# ## The advanced belt system: a three-point belt through a D-ring
+#
+# Slide 9-6: "seven belt segments which may be independent or, at option, may be paired ... by
+# use of various free slipping and friction elections", two slip rings and inertia reels.
+# `decks/advanced_belt_example.dat` is Example 2 with one piece of the same webbing from an inertia
+# reel (A3, locking above 0.7 g) up through a D-ring fixed at A1, across the chest, through the
+# buckle's tongue (R2 at A2) and over the lap to A4: ring type 2 everywhere, free slipping. The
+# tutorial prints no advanced-system example; this deck is a demonstration, its reel, lap point
+# and outboard anchor placed by hand.
+#
+# `d_ring(friction)` makes the D-ring a friction ring (ring type 3, slide 9-11: "coefficients of
+# friction for belts slipping through rings") with that coefficient: the webbing then slips
+# through it only while the shoulder belt B1 pulls harder than the reel side B7 by more than
+# mu times the ring's normal force, so B1 carries more than B7, and the reel side less.
+# Measured: the shoulder belt stays on the 1500 lb limiter (peak 1539 lb) at every friction, while
+# the reel side falls from 1539 lb (free slip) to 1108 lb at mu = 0.2 and 769 lb at 0.4, and the
+# D-ring's load (the resultant of both sides) from 2500 to 1924 lb. With one webbing curve given
+# in deflection for the whole 100 in piece the belt is stiff: its tension rings in the first 40 ms.
+
+# %%
+three_point = mvma2d.load_deck(ROOT / "decks" / "advanced_belt_example.dat")
+
+
+def d_ring(friction=0.0):
+    """The three-point belt with D-ring friction ``friction``: peak tensions either side [lb]."""
+    d = copy.deepcopy(three_point)
+    if friction > 0.0:
+        d.advanced_belt.ring_types[0] = 3
+        d.advanced_belt.rings = [Ring(number=1, friction=friction)]
+    r = mvma2d.simulate(d)
+    pages = r.belts()
+    shoulder = pages.query("belt == 'B1 upper torso belt'")
+    reel = pages.query("belt == 'B7 upper anchor belt'")
+    out = {"friction": round(friction, 3), "peak B1 shoulder [lb]": round(float(shoulder["resultant force [lb]"].max()), 1),
+           "peak B7 reel side [lb]": round(float(reel["resultant force [lb]"].max()), 1),
+           "peak D-ring load [lb]": round(float(shoulder["ring equilibrium tension [lb]"].max()), 1),
+           **{k: round(float(v), 1) for k, v in injury(r).items()}}
+    fig, ax = plt.subplots(figsize=(6, 3))
+    ax.plot(shoulder["time [ms]"], shoulder["resultant force [lb]"], label="B1 shoulder belt")
+    ax.plot(reel["time [ms]"], reel["resultant force [lb]"], "--", label="B7 to the reel")
+    ax.set(title=f"D-ring friction {friction:.2f}", xlabel="time [ms]", ylabel="tension [lb]")
+    ax.legend()
+    plt.show()
+    print(out)
+    return out
+
+
+display(widgets.interactive(d_ring, friction=widgets.FloatSlider(value=0.0, min=0.0, max=0.6, step=0.05,
+                                                                 continuous_update=False,
+                                                                 description="D-ring mu")))
+
+# %%
+rings = pd.DataFrame([d_ring(mu) for mu in (0.0, 0.2, 0.4)]).set_index("friction")
+display(rings)
+assert rings.loc[0.0, "peak B1 shoulder [lb]"] == rings.loc[0.0, "peak B7 reel side [lb]"]   # one piece
+assert (rings["peak B7 reel side [lb]"] <= rings["peak B1 shoulder [lb]"]).all()

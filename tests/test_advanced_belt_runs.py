@@ -234,3 +234,24 @@ def test_free_slip_across_two_webbings_is_a_deck_error(three_point):
     d.advanced_belt.segments[1].webbing = "6% WEBBING #2"
     with pytest.raises(DeckError, match="must share one webbing"):
         mvma2d.simulate(d)
+
+
+def test_the_advanced_cards_round_trip_through_cards_and_toml(three_point, tmp_path):
+    """Cards 717-721, every field set (ring start place and friction law, interbelt values, a
+    webbing-sensitive reel), written and read back as cards and as TOML."""
+    d = _ring_on_a_strap(three_point, friction=0.25, tolerance=0.05, iteration_limit=30, largest_step=0.5,
+                         friction_law=2)
+    ab = d.advanced_belt
+    ab.interbelt_option, ab.static_friction, ab.sliding_friction = 1, 0.4, 0.3
+    ab.saturation_difference, ab.influencing_belt, ab.influence_fraction, ab.influence_bound = 300.0, 2, -0.25, 100.0
+    ab.reels[0].sensing, ab.reels[0].feedout_rate_limit, ab.reels[0].feedout_acceleration_limit = 2, 40.0, 2000.0
+    for suffix in (".dat", ".toml"):
+        path = tmp_path / f"deck{suffix}"
+        mvma2d.save_deck(d, path)
+        assert _load_path(path).advanced_belt == ab, suffix
+
+
+def _load_path(path):
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        return mvma2d.load_deck(path)

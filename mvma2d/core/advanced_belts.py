@@ -123,7 +123,8 @@ N_PIECE_WORK = 4
 # scratch columns of a body end (``body``): position and velocity relative to the vehicle
 BW_X, BW_Z, BW_VX, BW_VZ = range(4)
 N_BODY_WORK = 4
-#: the ring balance's scratch: a (4, 4) Jacobian, then residual, trial and step vectors
+#: the ring balance's scratch (4 rows, one per unknown): columns 0-3 the Jacobian, 4 the residual, 5 a
+#: trial residual, 6 the step, 7 which ring coordinate (2 r + c) the unknown is
 N_NEWTON_COLUMNS = 8
 
 

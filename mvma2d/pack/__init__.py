@@ -1,7 +1,8 @@
 """The only bridge from the deck into the core: ``pack(deck)`` -> a Model of SI arrays.
 
 ``model.py`` packs the linkage, joints, neck, shoulder, muscles, head force, vehicle motion and
-time control; ``belts.py`` the three-belt system (and routes its belts for a posture);
+time control; ``belts.py`` the belt system (and routes its belts for a posture), with
+``advanced_belts.py`` the advanced system's segments, pieces, links, rings and reels;
 ``contacts.py`` the ellipses, regions and card 106 interactions (with the start position's
 penetrations); ``materials.py`` the Module 6 materials and curves. Everything outside
 this package imports from here.

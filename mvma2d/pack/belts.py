@@ -1,6 +1,8 @@
-"""The three-belt system (cards 218, 501, 701-703) as the arrays of :mod:`mvma2d.core.belts`.
+"""The belt system: the three-belt system (cards 218, 501, 701-703) as the arrays of
+:mod:`mvma2d.core.belts`, or the advanced system (:mod:`mvma2d.pack.advanced_belts`), and what
+each belt page is; belt routes for a posture.
 
-Attachment points are measured from the proximal joint of their link (SPEC BLT-G2,
+Three-belt attachment points are measured from the proximal joint of their link (SPEC BLT-G2,
 confirmed by Example 2's printed heading): the lower neck joint for the upper torso,
 the upper spine joint for the middle torso, the lower spine joint for the lower torso,
 with zeta along the body's k axis (toward the back). The out-of-plane part of each

@@ -24,9 +24,10 @@ from mvma2d.results.energy import energy_table
 from mvma2d.results.format import display_system
 from mvma2d.results.registry import BUILDERS
 
-FORMAT_VERSION = 6  # 2: contact outputs (histories["contacts"]); 3: the MU record's body angles; 4: the energy
+FORMAT_VERSION = 7  # 2: contact outputs (histories["contacts"]); 3: the MU record's body angles; 4: the energy
 #                     account; 5: the applied force record (histories["applied"]); 6: the belts' energy
-#                     slots and outputs
+#                     slots and outputs; 7: seven belt pages of eight outputs, the advanced system's rings,
+#                     slips and reels
 
 
 @dataclass

@@ -616,3 +616,84 @@ def test_piece_force_is_zero_while_its_reel_is_unlocked(webbing):
     s.pieces_p[0, L.PC_REEL] = -1.0
     s.reel_state[0, L.RLS_LOCKED] = -1.0
     assert ab.piece_force(s.pieces_p, 0, 0.05, *args) == pytest.approx(K1 * 0.05, rel=1e-12)
+
+
+def test_frictionless_fixed_ring_conserves_energy_and_acts_as_a_spring_from_the_ring(webbing):
+    """SPEC 7.2.1: a 1 kg mass on webbing running from an anchor through a fixed frictionless ring
+    (B7 anchor-ring and B1 ring-mass, one piece): the anchor side keeps its length, so the mass
+    moves exactly as on a spring of stiffness K1 and rest length |R - P(0)| fixed at the ring,
+    integrated here separately; kinetic plus strain energy 1/2 K1 delta^2 is conserved. RK4 at
+    1e-5 s (a period is 20 ms): where the webbing goes taut or slack the force's slope jumps and
+    RK4 loses its order, so the energy drifts by about 2e-7 relative over this run; 1e-6 bounds it."""
+    sys_ = System(webbing)
+    sys_.piece(0, "K1")
+    sys_.fixed_ring(0, 0.0, 0.0)
+    sys_.segment(6, 0, ("anchor", 0.0, -0.5), ("ring", 0), 0.5)
+    p0 = np.array([0.3, 0.0])
+    v0 = np.array([1.0, 0.5])
+    sys_.segment(0, 0, ("ring", 0), ("body", *p0, *v0), 0.3)
+    mass = 1.0
+
+    def belt_accel(y):
+        sys_.body[0] = y
+        sys_.evaluate()
+        ux, uz = ab.away(sys_.segments, sys_.work, 0, -1)
+        t = sys_.tension(0)
+        return np.array([y[2], y[3], t * ux / mass, t * uz / mass])
+
+    def spring_accel(y):
+        r = np.hypot(y[0], y[1])
+        f = K1 * max(r - 0.3, 0.0)
+        return np.array([y[2], y[3], -f * y[0] / r / mass, -f * y[1] / r / mass])
+
+    def rk4(f, y, dt):
+        k1 = f(y)
+        k2 = f(y + 0.5 * dt * k1)
+        k3 = f(y + 0.5 * dt * k2)
+        k4 = f(y + dt * k3)
+        return y + dt / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4)
+
+    def energy(y):
+        delta = np.hypot(y[0], y[1]) - 0.3
+        return 0.5 * mass * (y[2] ** 2 + y[3] ** 2) + 0.5 * K1 * max(delta, 0.0) ** 2
+
+    y = np.array([*p0, *v0])
+    z = y.copy()
+    e0 = energy(y)
+    for _ in range(3000):   # 30 ms: a stretch, the rebound, a slack flight
+        y = rk4(belt_accel, y, 1e-5)
+        z = rk4(spring_accel, z, 1e-5)
+    np.testing.assert_allclose(y, z, rtol=0, atol=1e-12)
+    assert energy(y) == pytest.approx(e0, rel=1e-6)
+    assert sys_.work[6, ab.SW_LENGTH] == pytest.approx(0.5, abs=1e-15)   # the anchor side never moves
+
+
+def test_a_two_g_reel_locks_at_1_111_ms_on_example_1s_pulse():
+    """SPEC 7.2.7: Example 1's pulse (card 602: -1.4 g at 1 ms, -33.9 g at 7 ms, no pitch) crosses 2 g
+    at 1 + 0.6 / 32.5 x 6 = 1.1108 ms (from the deck's table); a vehicle-sensitive 2 g reel at the
+    vehicle origin, checked at the ends of 1 us steps, locks at the first one past it."""
+    import warnings
+
+    import mvma2d
+    from mvma2d.pack import pack
+    from mvma2d.simulate import vehicle_history
+    from tests.conftest import DECKS
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        deck = mvma2d.load_deck(DECKS / "tutorial_example_1.dat")
+    table = deck.vehicle.horizontal
+    (t1, a1), (t2, a2) = zip(table.times[1:3], table.values[1:3], strict=True)
+    crossing = (t1 + (-2.0 - a1) / (a2 - a1) * (t2 - t1)) * 1e-3
+    assert crossing == pytest.approx(1.1108e-3, abs=1e-7)
+    model = pack(deck)
+    dt = 1e-6
+    times = np.arange(0.0, 3e-3, dt)
+    vehicle = vehicle_history(model, times)
+    reels = np.zeros((L.N_REEL, L.N_REEL_PARAM))
+    reels[0, L.RL_ON] = reels[0, L.RL_SENSING] = 1.0
+    reels[0, L.RL_ACCELERATION] = 2.0 * model.gravity
+    state = np.zeros((L.N_REEL, L.N_REEL_STATE))
+    state[:, L.RLS_LOCKED] = -1.0
+    lock = next(times[k] for k in range(1, len(times)) if ab.reel_locks(reels, state, 0, times[k], dt, vehicle, k, 0.0))
+    assert crossing <= lock < crossing + dt
