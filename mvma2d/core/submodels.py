@@ -35,7 +35,7 @@ from mvma2d.core import interaction as ia
 from mvma2d.core import joints as jt
 from mvma2d.core import linkage as cl
 from mvma2d.core import materials as cmat
-from mvma2d.core._jit import helper, jit_inline
+from mvma2d.core._jit import helper, jit_inline, jit_internal
 from mvma2d.core.layout import (
     BO_ABSORBED,
     BO_ADJUSTMENT,
@@ -547,7 +547,9 @@ def balance_belt_system(sub, vrow, ws):
                             a.body, a.work, a.piece_work, a.newton)
 
 
-@jit_inline
+# called, not inlined: inlined into every right-hand side, the advanced system more than doubled the
+# first run's compile time (37 -> 70 s), while a call costs nothing next to its ring balance
+@jit_internal
 def add_advanced_belts(sub, t, vrow, q, qd, ws, dy, record):
     """The advanced system: rings balanced, each segment's tension at its body end."""
     a = sub.advanced
@@ -621,7 +623,7 @@ def update_belts(sub, t, dt, vrow, q, qd, ws):
         cb.belt_update(p, b, sub.materials, sub.curves, sub.points, sub.material_state, sub.state, t, x)
 
 
-@jit_inline
+@jit_internal
 def update_advanced_belts(sub, t, dt, vrow, q, qd, ws):
     """Reels locked, friction links settled, rings' places and rates, webbing histories."""
     a = sub.advanced
