@@ -255,3 +255,14 @@ def _load_path(path):
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
         return mvma2d.load_deck(path)
+
+
+def test_a_ring_on_a_strap_without_its_start_place_names_its_card_719_line(three_point, tmp_path):
+    d = _ring_on_a_strap(three_point)
+    d.advanced_belt.rings[0].x0 = d.advanced_belt.rings[0].z0 = 0.0
+    path = tmp_path / "no_place.dat"
+    mvma2d.save_deck(d, path)
+    line = next(k for k, text in enumerate(path.read_text().splitlines(), start=1) if text.rstrip().endswith("719"))
+    with pytest.raises(DeckError) as caught:
+        mvma2d.simulate(_load_path(path))
+    assert f"line {line}, card 719, field 6" in str(caught.value)

@@ -134,9 +134,12 @@ def topology_issues(ab: AdvancedBeltSystem) -> list[tuple[str, tuple, int, int]]
                 issues.append((f"R{r} is on a strap (no anchor of type 3 holds it), but its strap "
                                f"{SEGMENT_NAMES[(5 if r == 1 else 4)]} has no card 718", design, 717, r))
             card = ring_card(ab, r)
-            if card is None or (card.x0 == 0.0 and card.z0 == 0.0):
-                issues.append((f"R{r} on a strap needs its place at the start time: card 719 fields 6-7", design,
-                               719 if card is not None else 717, 6 if card is not None else r))
+            if card is None:
+                issues.append((f"R{r} on a strap needs a card 719 with its place at the start time (fields 6-7)",
+                               design, 717, r))
+            elif card.x0 == 0.0 and card.z0 == 0.0:
+                issues.append((f"R{r} on a strap needs its place at the start time: card 719 fields 6-7",
+                               (719, ab.rings.index(card)), 719, 6))
         if ab.ring_types[r - 1] in (2, 3):
             pair = (1, 7) if r == 1 else (2, 3)
             missing = [s for s in pair if s not in seg]

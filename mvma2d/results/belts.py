@@ -38,9 +38,9 @@ def belt_forces(result, system: str, every_step: bool = False) -> pd.DataFrame:
     ``B7 upper anchor belt``), ``webbing``; ``deflection`` [length]: the elongation of its
     webbing beyond the unstretched length, negative while slack (a segment paired with others
     into one piece of webbing prints the piece's); ``strain`` (elongation over the unstretched
-    length); ``deflection rate`` [velocity]; ``ring equilibrium tension`` [force]: the load on the
-    anchorage (strap or vehicle) of the segment's ring from the segments with a body end, 0
-    without a ring; ``unadjusted tension``, ``tension adjustment`` (interbelt options 2 and 3),
+    length); ``deflection rate`` [velocity]; ``ring equilibrium tension`` [force]: the pull on
+    the segment's ring of its segments other than the ring strap, which the strap (or the
+    vehicle, for a fixed ring) balances, 0 without a ring; ``unadjusted tension``, ``tension adjustment`` (interbelt options 2 and 3),
     ``resultant force`` [force] (a broken three-belt belt's tension falls along its failure ramp);
     ``resultant heading`` [deg]: the angle of the line from its anchor (or ring) to its body end
     in the vehicle frame (for the lap belt, of the force's reverse), 0 without tension;
