@@ -7,6 +7,7 @@ Public API::
     result.table(1)            # category 1, Vehicle Response, as a DataFrame
     result.energy()            # the energy account and its residual
     mvma2d.check_step(deck)    # does halving the integration step change the result?
+    mvma2d.sweep(deck, {"controls.integration_step": [1.0, 0.5]})   # variants (on Dask) -> a table
     result.to_csv("out/")
     result.save("run.npz"); mvma2d.load_result("run.npz")
     mvma2d.save_deck(deck, "example1.toml")
@@ -18,7 +19,8 @@ from mvma2d.io.decks import load_deck, save_deck
 from mvma2d.results.result import Result, load_result
 from mvma2d.simulate import simulate
 from mvma2d.step_check import check_step
+from mvma2d.sweeps import sweep
 
 __version__ = "0.1.0"
 __all__ = ["Deck", "DeckError", "DeckIssue", "DeckWarning", "ResultFileError", "SimulationError", "Result",
-           "load_deck", "save_deck", "simulate", "check_step", "load_result", "__version__"]
+           "load_deck", "save_deck", "simulate", "check_step", "sweep", "load_result", "__version__"]

@@ -1,4 +1,4 @@
-"""Command line: ``mvma2d run | report | check | echo | convert``."""
+"""Command line: ``mvma2d run | report | check | echo | convert | sweep``."""
 
 from __future__ import annotations
 
@@ -361,6 +361,67 @@ def cmd_convert(args) -> int:
     return 0
 
 
+def _vary(text: str, lhs: bool):
+    """``FIELD=1,2,3`` (values) or, for a Latin hypercube, ``FIELD=LOW:HIGH`` -> (field, values)."""
+    field, sep, values = text.partition("=")
+    if not sep or not field.strip() or not values.strip():
+        raise ValueError(f"--vary {text!r}: expected FIELD=V1,V2,... (or FIELD=LOW:HIGH with --design lhs)")
+    try:
+        if lhs:
+            low, sep, high = values.partition(":")
+            if not sep:
+                raise ValueError
+            return field.strip(), (float(low), float(high))
+        return field.strip(), [float(v) for v in values.split(",")]
+    except ValueError:
+        form = "LOW:HIGH" if lhs else "V1,V2,..."
+        raise ValueError(f"--vary {text!r}: expected {form} with numbers after '='") from None
+
+
+def cmd_sweep(args) -> int:
+    from mvma2d.sweeps import grid, latin_hypercube, sweep
+
+    out = Path(args.out)
+    if out.suffix not in (".csv", ".parquet"):
+        print(f"{out}: --out must end in .csv or .parquet", file=sys.stderr)
+        return 1
+    if out.exists() and not args.force:
+        print(f"{out} exists: choose another name, or --force to replace it", file=sys.stderr)
+        return 1
+    lhs = args.design == "lhs"
+    try:
+        fields = dict(_vary(v, lhs) for v in args.vary)
+    except ValueError as exc:
+        print(exc, file=sys.stderr)
+        return 1
+    if lhs and not args.n:
+        print("--design lhs needs --n, the number of variants", file=sys.stderr)
+        return 1
+    deck = _load(args.deck)
+    if deck is None:
+        return 1
+    design = latin_hypercube(fields, args.n, seed=args.seed) if lhs else grid(fields)
+    client = False if args.serial else args.scheduler
+    try:
+        table = sweep(deck, design, client=client, progress=not args.quiet)
+    except KeyError as exc:
+        print(f"{args.deck}: {exc.args[0]}", file=sys.stderr)
+        return 1
+    try:
+        if out.suffix == ".parquet":
+            table.to_parquet(out, index=False)
+        else:
+            table.to_csv(out, index=False)
+    except ImportError:
+        print("writing .parquet needs pyarrow: pip install 'mvma2d[parquet]', or use .csv", file=sys.stderr)
+        return 1
+    counts = table["status"].value_counts()
+    flagged = int((table["implausible"] != "").sum())
+    print(f"wrote {out}: {len(table)} runs, " + ", ".join(f"{n} {s}" for s, n in counts.items())
+          + f", {flagged} flagged implausible")
+    return 0
+
+
 def main(argv=None) -> int:
     from mvma2d import __version__
 
@@ -394,6 +455,20 @@ def main(argv=None) -> int:
     p.add_argument("output")
     p.add_argument("--force", action="store_true", help="replace an existing output file")
     p.set_defaults(func=cmd_convert)
+    p = sub.add_parser("sweep", help="run many variants of a deck (on Dask) into one table of summary measures")
+    p.add_argument("deck")
+    p.add_argument("--vary", action="append", required=True, metavar="FIELD=VALUES",
+                   help="a field as the TOML form names it (controls.integration_step) and its values "
+                        "V1,V2,... (every combination), or LOW:HIGH with --design lhs; repeat for more fields")
+    p.add_argument("--design", choices=("grid", "lhs"), default="grid", help="full grid (default) or Latin hypercube")
+    p.add_argument("--n", type=int, help="variants of a Latin hypercube")
+    p.add_argument("--seed", type=int, default=0, help="the Latin hypercube's seed (default 0)")
+    p.add_argument("--scheduler", help="a Dask scheduler address (default: a local cluster of this machine's cores)")
+    p.add_argument("--serial", action="store_true", help="run in this process, one variant after another")
+    p.add_argument("--out", required=True, help="FILE.csv or FILE.parquet (pyarrow)")
+    p.add_argument("--force", action="store_true", help="replace an existing output file")
+    p.add_argument("--quiet", action="store_true", help="no progress bar")
+    p.set_defaults(func=cmd_sweep)
     args = parser.parse_args(argv)
     from mvma2d.compile_notice import compile_notice
 
