@@ -248,14 +248,16 @@ def summary(result, deck_path) -> str:
     if peaks:
         lines.append(f"belts (peak tension, at ms): {peaks}")
     if 4 in result.categories:
-        t = result.table(4)
-        force = [c for c in t.columns if c.startswith("normal force")]
-        if force and len(t):
-            peaks = t.loc[t.groupby(["ellipse", "against", "segment"])[force[0]].idxmax()]
-            lines.append(f"contacts ({force[0].split('[')[1].rstrip(']')} peak normal force, at ms):")
-            for _, row in peaks.sort_values(force[0], ascending=False).iterrows():
-                where = f"{row.against} / {row.segment}" if row.segment else row.against
-                lines.append(f"  {row.ellipse} on {where}: {row[force[0]]:.0f} at {row['time [ms]']:g}")
+        from mvma2d.results.format import display_system, unit
+        from mvma2d.results.interior import peak_normal_forces
+
+        peaks = peak_normal_forces(result)
+        if peaks:
+            factor, label = unit("force", display_system(result.deck, None), result.gravity)
+            lines.append(f"contacts ({label} peak normal force, at ms):")
+            for (ellipse, against, segment), (force, time) in sorted(peaks.items(), key=lambda p: -p[1][0]):
+                where = f"{against} / {segment}" if segment else against
+                lines.append(f"  {ellipse} on {where}: {force / factor:.0f} at {time * 1e3:g}")
     lines.append("categories: " + ", ".join(f"{n} {categories.TITLES[n]}" for n in result.categories))
     severity = result.table(8).set_index("measure") if 8 in result.categories else None
     if severity is not None and len(severity):

@@ -112,13 +112,10 @@ def _warn_widened_contact_friction(deck: Deck, model: Model, contacts: np.ndarra
     card = c.controls[L.CC_FRICTION_SPEED]
     d = np.nan_to_num(contacts[:, :n, L.CO_DEFLECTION])
     normal = np.nan_to_num(contacts[:, :n, L.CO_NORMAL])
-    widest = np.full(n, card)
-    for k, (e, g) in enumerate(c.pairs):   # the kernel's own law, at each recorded normal force
-        f = c.friction[int(c.ellipses[e, L.CE_CLASS]), int(c.segments[g, L.SG_CLASS])]
-        for row in range(len(d)):
-            mu = cc.friction_coefficient(f[0], f[1], f[2], d[row, k])
-            widest[k] = max(widest[k], cc.stable_friction_speed(card, mu * normal[row, k], c.controls[L.CC_STEP],
-                                                                c.ellipses[e, L.CE_TANGENT_MASS]))
+    widest = np.empty(n)   # the kernel's own law, at each recorded normal force
+    cc.widest_friction_speeds(card, c.controls[L.CC_STEP], np.ascontiguousarray(c.pairs, dtype=np.int64),
+                              c.ellipses, c.segments, c.friction, np.ascontiguousarray(d),
+                              np.ascontiguousarray(normal), widest)
     system = deck.controls.units
     to_deck = 1.0 / units.to_si("velocity", system)
     label = units.label("velocity", system)
@@ -221,7 +218,7 @@ def start_issues(deck: Deck, file: str | None = None) -> list[DeckIssue]:
             start_penetrations(deck, model.contacts, model.q0, model.linkage, vehicle0)]
 
 
-def simulate(deck: Deck, *, progress: Callable[[float], None] | None = None) -> Result:
+def simulate(deck: Deck, *, progress: Callable[[float], None] | None = None, validated: bool = False) -> Result:
     """Run a simulation.
 
     Parameters
@@ -230,6 +227,9 @@ def simulate(deck: Deck, *, progress: Callable[[float], None] | None = None) -> 
         A checked deck (``load_deck`` checks it; this function checks it again).
     progress : callable, optional
         Called with the fraction done (0 to 1) as the run advances.
+    validated : bool
+        True when the caller has just validated this very deck and found no error (a sweep
+        does, per variant): it is not checked again.
 
     Returns
     -------
@@ -252,7 +252,7 @@ def simulate(deck: Deck, *, progress: Callable[[float], None] | None = None) -> 
     advanced belt system; the airbag and the steering column follow in later
     versions.
     """
-    errors = [i for i in validate(deck) if i.severity == "error"]
+    errors = [] if validated else [i for i in validate(deck) if i.severity == "error"]
     if errors:
         raise DeckError(errors)
     model = pack(deck)

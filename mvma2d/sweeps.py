@@ -17,6 +17,7 @@ Rows come back in the design's order and do not depend on where they ran.
 from __future__ import annotations
 
 import copy
+import dataclasses
 import difflib
 import itertools
 import math
@@ -24,15 +25,17 @@ import os
 import re
 import warnings
 from collections.abc import Callable, Mapping, Sequence
+from dataclasses import is_dataclass
 
 import numpy as np
 import pandas as pd
 
 from mvma2d.deck.model import Deck
 from mvma2d.deck.serialize import from_plain, to_plain
+from mvma2d.deck.structure import check_structure
 from mvma2d.errors import DeckError, DeckWarning, SimulationError
 
-__all__ = ["sweep", "grid", "latin_hypercube", "set_field", "summary_measures", "RESIDUAL_BOUND", "HIC_BOUND"]
+__all__ = ["sweep", "grid", "latin_hypercube", "with_field", "summary_measures", "RESIDUAL_BOUND", "HIC_BOUND"]
 
 #: energy residual, as a fraction of the energy put in, beyond which a completed run is flagged
 RESIDUAL_BOUND = 0.01
@@ -61,34 +64,88 @@ def key_path(key: str) -> list[str | int]:
     return parts
 
 
-def set_field(plain: dict, key: str, value) -> None:
-    """Set the field ``key`` (a TOML key path) of a deck's plain data to ``value``, in place.
+def _child(node, part, key: str, where: str):
+    """``node``'s item or field ``part``, or a KeyError naming the closest names there."""
+    if isinstance(part, int):
+        if isinstance(node, list) and -len(node) <= part < len(node):
+            return part
+        raise KeyError(f"field {key!r}: {where} has no item [{part}]")
+    if is_dataclass(node):
+        names = [f.name for f in dataclasses.fields(node)]
+        if part in names:
+            return part
+    elif isinstance(node, dict):
+        if part in node:
+            return part
+        if part.isdigit() and int(part) in node:   # titles keyed 100, 200, ... in the TOML form's "100"
+            return int(part)
+        names = [str(k) for k in node]
+    else:
+        names = []
+    close = difflib.get_close_matches(part, names, n=3)
+    raise KeyError(f"field {key!r}: {where} has no {part!r}" + (f"; did you mean {', '.join(close)}?" if close else ""))
+
+
+def _get(node, part):
+    return getattr(node, part) if is_dataclass(node) else node[part]
+
+
+def _put(node, part, value):
+    """A shallow copy of ``node`` with ``part`` set to ``value``."""
+    if is_dataclass(node):
+        return dataclasses.replace(node, **{part: value})
+    new = copy.copy(node)
+    new[part] = value
+    return new
+
+
+def _converted(old, value, key: str):
+    if isinstance(value, np.generic):
+        value = value.item()
+    if isinstance(old, bool) or isinstance(old, str):
+        return type(old)(value)
+    if isinstance(old, (int, float)):
+        if not isinstance(value, (int, float)) or not math.isfinite(value):
+            raise ValueError(f"field {key!r}: expected a finite number, got {value!r}")
+        if isinstance(old, int):
+            if value != int(value):
+                raise ValueError(f"field {key!r}: expected a whole number, got {value!r}")
+            return int(value)
+        return float(value)
+    raise ValueError(f"field {key!r} holds {type(old).__name__}, not a number: name one of its numbers")
+
+
+def with_field(deck: Deck, key: str, value) -> Deck:
+    """A deck like ``deck`` with the field ``key`` (a TOML key path) set to ``value``.
+
+    Only the objects on the path are copied: the rest is shared with ``deck``, which is not changed.
+    The value keeps the field's type (a whole number for an integer field).
 
     Raises
     ------
     KeyError
-        The path does not name an existing field; the message names the closest names there.
+        The path does not name a field; the message names the closest names there.
+    ValueError
+        The value does not fit the field.
     """
+    nodes, names = _child_path(deck, key)
+    value = _converted(nodes[-1], value, key)
+    for node, name in zip(reversed(nodes[:-1]), reversed(names), strict=True):
+        value = _put(node, name, value)
+    return value
+
+
+def _child_path(deck: Deck, key: str):
+    """The objects along ``key`` from ``deck`` to the field's value, and the names between them."""
     parts = key_path(key)
-    node = plain
+    nodes = [deck]
+    names = []
     for depth, part in enumerate(parts):
-        last = depth == len(parts) - 1
         where = ".".join(str(p) for p in parts[:depth]) or "the deck"
-        if isinstance(part, int):
-            if not isinstance(node, list) or not -len(node) <= part < len(node):
-                raise KeyError(f"field {key!r}: {where} has no item [{part}]")
-        elif not isinstance(node, dict) or part not in node:
-            names = list(node) if isinstance(node, dict) else []
-            close = difflib.get_close_matches(part, names, n=3)
-            hint = f"; did you mean {', '.join(close)}?" if close else ""
-            raise KeyError(f"field {key!r}: {where} has no {part!r}{hint}")
-        if last:
-            old = node[part]
-            if isinstance(old, bool) or (isinstance(old, int) and float(value) == int(float(value))):
-                value = type(old)(value)
-            node[part] = value.item() if isinstance(value, np.generic) else value
-        else:
-            node = node[part]
+        name = _child(nodes[-1], part, key, where)
+        names.append(name)
+        nodes.append(_get(nodes[-1], name))
+    return nodes, names
 
 
 def grid(variants: Mapping[str, Sequence]) -> pd.DataFrame:
@@ -121,6 +178,7 @@ def summary_measures(result) -> dict:
     from mvma2d.results.belts import peak_tensions
     from mvma2d.results.energy import energy_account
     from mvma2d.results.format import display_system, unit
+    from mvma2d.results.interior import peak_normal_forces
 
     out: dict[str, float] = {}
     if not len(result.time):
@@ -138,15 +196,11 @@ def summary_measures(result) -> dict:
             col = next((c for c in t.columns if c.startswith(f"{part} axial load")), None)
             if col is not None:
                 out[f"peak {col}"] = float(np.nanmax(t[col].to_numpy())) if len(t) else np.nan
-    if 4 in cats:
-        t = result.table(4)
-        force = next((c for c in t.columns if c.startswith("normal force")), None)
-        if force is not None and len(t):
-            for (ellipse, against, segment), group in t.groupby(["ellipse", "against", "segment"], sort=False):
-                where = f"{against} / {segment}" if segment else against
-                out[f"peak {force.split(' [')[0]}: {ellipse} on {where} [{force.split('[')[1]}"] = \
-                    float(np.nanmax(group[force].to_numpy()))
     factor, label = unit("force", display_system(result.deck, None), result.gravity)
+    if 4 in cats:
+        for (ellipse, against, segment), (force, _) in peak_normal_forces(result).items():
+            where = f"{against} / {segment}" if segment else against
+            out[f"peak normal force: {ellipse} on {where} [{label}]"] = force / factor
     for name, (tension, _) in peak_tensions(result).items():
         out[f"peak tension: {name} [{label}]"] = tension / factor
     fraction, _, _ = energy_account(result).worst()
@@ -167,25 +221,25 @@ def _implausible(measures: dict) -> str:
     return "; ".join(flags)
 
 
-def run_variant(plain: dict, fields: Mapping, measures: Callable | None = None) -> dict:
-    """Build the variant ``fields`` of the deck ``plain`` (plain data), simulate it and summarize it."""
+def run_variant(deck: Deck, fields: Mapping, measures: Callable | None = None) -> dict:
+    """Simulate the variant ``fields`` of ``deck`` and summarize it (``deck`` is not changed)."""
+    from mvma2d.deck.validate import validate
     from mvma2d.simulate import simulate
 
     row = {"status": "completed", "message": "", "failure time [ms]": np.nan}
-    data = copy.deepcopy(plain)
     try:
         for key, value in fields.items():
-            set_field(data, key, value)
+            deck = with_field(deck, key, value)
     except (KeyError, ValueError, TypeError) as exc:
         return dict(row, status="deck error", message=str(exc.args[0]) if exc.args else repr(exc))
-    issues: list = []
-    deck = from_plain(Deck, data, issues=issues)
-    if issues:
-        return dict(row, status="deck error", message="; ".join(str(i) for i in issues))
+    # the base deck's shape was checked once; its variant changes numbers only
+    errors = [i for i in validate(deck, structure=False) if i.severity == "error"]
+    if errors:
+        return dict(row, status="deck error", message="; ".join(str(i) for i in errors))
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", DeckWarning)
         try:
-            result = simulate(deck)
+            result = simulate(deck, validated=True)
         except DeckError as exc:
             return dict(row, status="deck error", message=str(exc))
         except SimulationError as exc:
@@ -197,8 +251,21 @@ def run_variant(plain: dict, fields: Mapping, measures: Callable | None = None) 
 
 
 def run_chunk(plain: dict, rows: list[tuple[int, dict]], measures: Callable | None = None) -> list[tuple[int, dict]]:
-    """Run a chunk of ``(index, fields)`` variants of one deck: what a worker does with one task."""
-    return [(i, run_variant(plain, fields, measures)) for i, fields in rows]
+    """Run a chunk of ``(index, fields)`` variants of one deck (plain data, :func:`to_plain`): what a
+    worker does with one task. The deck is rebuilt once per worker and kept for its later chunks."""
+    deck = _worker_deck(plain)
+    return [(i, run_variant(deck, fields, measures)) for i, fields in rows]
+
+
+_DECKS: dict[int, Deck] = {}
+
+
+def _worker_deck(plain: dict) -> Deck:
+    key = id(plain)   # the scattered deck is one object per worker: rebuild it once
+    if key not in _DECKS:
+        _DECKS.clear()
+        _DECKS[key] = from_plain(Deck, plain)
+    return _DECKS[key]
 
 
 def _design(variants) -> pd.DataFrame:
@@ -247,11 +314,11 @@ def sweep(deck: Deck, variants, *, client=None, measures: Callable | None = None
     from tqdm.auto import tqdm
 
     design = _design(variants)
-    plain = to_plain(deck)
-    if len(design):   # a field that does not exist is the caller's mistake: say so before running anything
-        trial = copy.deepcopy(plain)
-        for key in design.columns:
-            set_field(trial, key, design[key].iloc[0])
+    structural = check_structure(deck)
+    if structural:
+        raise DeckError(structural)
+    for key in design.columns:   # a field that does not exist is the caller's mistake: say so before running
+        _child_path(deck, key)
     rows = [(i, {k: v for k, v in zip(design.columns, values, strict=True)})
             for i, values in enumerate(design.itertuples(index=False, name=None))]
     results: dict[int, dict] = {}
@@ -259,10 +326,10 @@ def sweep(deck: Deck, variants, *, client=None, measures: Callable | None = None
     try:
         if client is False:
             for i, fields in rows:
-                results[i] = run_variant(plain, fields, measures)
+                results[i] = run_variant(deck, fields, measures)
                 bar.update(1)
         else:
-            _on_dask(client, plain, rows, measures, chunk, results, bar)
+            _on_dask(client, to_plain(deck), rows, measures, chunk, results, bar)
     finally:
         bar.close()
     table = pd.concat([design, pd.DataFrame([results[i] for i in range(len(rows))])], axis=1)

@@ -13,8 +13,7 @@ import pandas as pd
 import pytest
 
 import mvma2d
-from mvma2d.deck.serialize import to_plain
-from mvma2d.sweeps import grid, key_path, latin_hypercube, set_field, sweep
+from mvma2d.sweeps import grid, key_path, latin_hypercube, sweep, with_field
 from tests.conftest import DECKS, ROOT
 
 
@@ -39,16 +38,38 @@ def test_key_paths_name_fields_as_the_toml_form_does():
         key_path("controls..x[")
 
 
-def test_set_field_changes_one_value_and_names_the_mistake(example_1):
-    plain = to_plain(example_1)
-    set_field(plain, 'regions."KNEE BAR".segments[0].motion[0].xa', 36.0)
-    assert plain["regions"]["KNEE BAR"]["segments"][0]["motion"][0]["xa"] == 36.0
-    set_field(plain, "controls.belt_system", 2.0)
-    assert plain["controls"]["belt_system"] == 2 and isinstance(plain["controls"]["belt_system"], int)
+def test_with_field_changes_one_value_and_shares_the_rest(example_1):
+    d = with_field(example_1, 'regions."KNEE BAR".segments[0].motion[0].xa', 36.0)
+    assert d.regions["KNEE BAR"].segments[0].motion[0].xa == 36.0
+    assert example_1.regions["KNEE BAR"].segments[0].motion[0].xa == 36.62   # the base is not changed
+    assert d.regions["WINDSHIELD"] is example_1.regions["WINDSHIELD"] and d.body is example_1.body
+    d = with_field(example_1, "controls.belt_system", 2.0)
+    assert d.controls.belt_system == 2 and isinstance(d.controls.belt_system, int)
+    assert with_field(example_1, "titles.100", "A").titles[100] == "A"
     with pytest.raises(KeyError, match="did you mean integration_step"):
-        set_field(plain, "controls.integraton_step", 1.0)
+        with_field(example_1, "controls.integraton_step", 1.0)
     with pytest.raises(KeyError, match=r"has no item \[9\]"):
-        set_field(plain, 'regions."KNEE BAR".segments[9].name', "X")
+        with_field(example_1, 'regions."KNEE BAR".segments[9].name', "X")
+    with pytest.raises(ValueError, match="finite number"):
+        with_field(example_1, "controls.integration_step", float("nan"))
+    with pytest.raises(ValueError, match="whole number"):
+        with_field(example_1, "controls.belt_system", 1.5)
+
+
+def test_a_variant_is_the_deck_with_its_fields_set(example_1):
+    """The sweep's row for a variant holds the measures of that deck simulated on its own."""
+    import copy
+
+    from mvma2d.sweeps import summary_measures
+
+    table = sweep(example_1, {"curves.CSTAT.points[2][1]": [1800.0]}, client=False, progress=False)
+    d = copy.deepcopy(example_1)
+    d.curves["CSTAT"].points[2][1] = 1800.0
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        expected = summary_measures(mvma2d.simulate(d))
+    for name, value in expected.items():
+        assert table.loc[0, name] == value, name
 
 
 def test_designs():

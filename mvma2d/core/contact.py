@@ -51,6 +51,7 @@ is ``R + r - D`` and the force acts along the line of centres.
 import math
 
 from mvma2d.core._jit import helper, jit
+from mvma2d.core.layout import CE_CLASS, CE_TANGENT_MASS, SG_CLASS
 from mvma2d.core.tables import bracket
 from mvma2d.core.vehicle import FRAME_VEHICLE
 
@@ -382,6 +383,22 @@ def stable_friction_speed(threshold, friction_limit, step, mass):
     if mass <= 0.0 or step <= 0.0:
         return threshold
     return max(threshold, friction_limit * step / (FRICTION_RAMP_LIMIT * mass))
+
+
+@jit
+def widest_friction_speeds(threshold, step, pairs, ellipses, segments, friction, deflection, normal, out):
+    """The widest ramp (:func:`stable_friction_speed`) each ellipse-segment pair needed at the recorded
+    deflections and normal forces (n_rows, n_pairs) into ``out`` (n_pairs,) [m/s]."""
+    for k in range(pairs.shape[0]):
+        e = pairs[k, 0]
+        g = pairs[k, 1]
+        f = friction[int(ellipses[e, CE_CLASS]), int(segments[g, SG_CLASS])]
+        widest = threshold
+        for row in range(deflection.shape[0]):
+            mu = friction_coefficient(f[0], f[1], f[2], deflection[row, k])
+            widest = max(widest, stable_friction_speed(threshold, mu * normal[row, k], step,
+                                                       ellipses[e, CE_TANGENT_MASS]))
+        out[k] = widest
 
 
 @jit

@@ -525,7 +525,7 @@ def curve_values(curve: m.Curve, x: np.ndarray) -> np.ndarray:
 
 
 def validate(deck: m.Deck, *, source: dict | None = None, file: str | None = None,
-             present: set[int] | None = None) -> list[DeckIssue]:
+             present: set[int] | None = None, structure: bool = True) -> list[DeckIssue]:
     """Check a deck's values.
 
     Parameters
@@ -538,13 +538,16 @@ def validate(deck: m.Deck, *, source: dict | None = None, file: str | None = Non
     present : set of int, optional
         Card numbers present in a card deck; required cards are checked only
         when given (a TOML deck states every field).
+    structure : bool
+        False skips :func:`check_structure`, for a deck known to have its shape (a sweep's
+        variant: a checked deck with numbers changed).
 
     Returns
     -------
     list of DeckIssue
         Errors and warnings (``severity``), in the order found.
     """
-    structural = check_structure(deck, file)
+    structural = check_structure(deck, file) if structure else []
     if structural:
         return structural  # the value checks index into lists whose shape is wrong
     return _Checker(deck, source, file, present).run()

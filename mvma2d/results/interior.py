@@ -138,3 +138,18 @@ def contact_interactions(result, system: str, every_step: bool = False) -> pd.Da
     if not frames_:
         return pd.DataFrame({"time [ms]": [], "ellipse": [], "against": [], "segment": []})
     return pd.concat(frames_, ignore_index=True)
+
+
+def peak_normal_forces(result) -> dict[tuple[str, str, str], tuple[float, float]]:
+    """Each interaction's largest normal force [N] over category 4's output times, and its time [s],
+    keyed by (ellipse, region or ellipse, segment or ""); interactions that never touched are left
+    out, as in :func:`contact_interactions`."""
+    run = RunView(result, 4, False)
+    normal = result.histories["contacts"][:run.n, :, L.CO_NORMAL]
+    peaks = {}
+    for k, name in enumerate(run.model.contacts.interaction_names()):
+        if not np.nanmax(np.abs(normal[:, k]), initial=0.0) > 0.0:
+            continue
+        row = int(np.nanargmax(normal[:, k]))
+        peaks[name] = (float(normal[row, k]), float(result.time[row]))
+    return peaks
