@@ -257,15 +257,15 @@ def run_chunk(plain: dict, rows: list[tuple[int, dict]], measures: Callable | No
     return [(i, run_variant(deck, fields, measures)) for i, fields in rows]
 
 
-_DECKS: dict[int, Deck] = {}
+_LAST: list = []   # [(plain, deck)]: the last deck a worker rebuilt, with the plain data it came from
 
 
 def _worker_deck(plain: dict) -> Deck:
-    key = id(plain)   # the scattered deck is one object per worker: rebuild it once
-    if key not in _DECKS:
-        _DECKS.clear()
-        _DECKS[key] = from_plain(Deck, plain)
-    return _DECKS[key]
+    """The deck of ``plain``, rebuilt once per worker: a scattered deck is one object on a worker, and
+    holding it here keeps a later sweep's data from ever taking its identity."""
+    if not _LAST or _LAST[0][0] is not plain:
+        _LAST[:] = [(plain, from_plain(Deck, plain))]
+    return _LAST[0][1]
 
 
 def _design(variants) -> pd.DataFrame:

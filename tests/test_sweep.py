@@ -121,7 +121,12 @@ def test_a_local_cluster_gives_the_serial_table_bit_for_bit(example_1):
     with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None) as cluster, \
             Client(cluster) as client:
         parallel = sweep(example_1, DIVERGING, client=client, progress=False, chunk=1)
+        # a second sweep of another base deck on the same workers: they rebuild it, not reuse the first
+        other = with_field(example_1, "curves.CSTAT.points[1][1]", 1500.0)
+        again = sweep(other, {"controls.integration_step": [1.0]}, client=client, progress=False)
     pd.testing.assert_frame_equal(parallel, serial, check_exact=True)
+    pd.testing.assert_frame_equal(again, sweep(other, {"controls.integration_step": [1.0]}, client=False,
+                                               progress=False), check_exact=True)
 
 
 def test_a_sweep_runs_through_a_scheduler_address(example_1, tmp_path):
