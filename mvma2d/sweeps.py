@@ -9,9 +9,11 @@ deck), ``message``, ``failure time [ms]``, the measures (:func:`summary_measures
 why a completed run is implausible (energy residual over its bound, HIC over 10,000, a measure not
 finite), empty when it is not. Failed and flagged runs are rows like the others, never dropped.
 
-The deck travels to the workers in its plain-data form (:func:`mvma2d.deck.serialize.to_plain`),
-once per worker; each worker rebuilds it per variant and compiles nothing its numba cache holds.
-Rows come back in the design's order and do not depend on where they ran.
+The deck's shape is checked once; a variant copies only the objects on its fields' paths
+(:func:`with_field`) and is validated for its values only. The deck travels to the workers in its
+plain-data form (:func:`mvma2d.deck.serialize.to_plain`), once per worker, which rebuilds it once
+and compiles nothing its numba cache holds. Rows come back in the design's order and do not
+depend on where they ran.
 """
 
 from __future__ import annotations
