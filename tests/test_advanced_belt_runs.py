@@ -165,7 +165,8 @@ def test_friction_at_the_d_ring_keeps_its_sides_within_the_normal_force_law(thre
         u7 = routes["B7 upper anchor belt"][0] - routes["B7 upper anchor belt"][1]
         n = np.linalg.norm(t1[k] * u1 / np.linalg.norm(u1) + t7[k] * u7 / np.linalg.norm(u7))
         assert abs(t1[k] - t7[k]) <= 0.3 * n * (1 + 1e-6) + 1e-6
-    assert abs(energy_account(r).residual[-1]) < 0.01 * energy_account(r).put_in[-1]
+    account = energy_account(r)
+    assert abs(account.residual[-1]) < 0.01 * account.put_in[-1]
 
 
 def _ring_on_a_strap(deck, **ring):
@@ -184,27 +185,33 @@ def _ring_on_a_strap(deck, **ring):
 
 
 def test_a_ring_on_a_strap_balances(three_point):
-    """ADV-R1: the recorded ring place has the pull of B6, B1 and B7 summing to zero within its
-    tolerance (0.1 N), and the strap bisects the freely slipping pair B1-B7."""
+    """ADV-R1 at every loaded output: the recorded ring place has the pull of B6, B1 and B7 summing to
+    zero within its tolerance (0.1 N), and the strap bisects the freely slipping pair B1-B7. The
+    pull across the strap, T (sin b1 - sin b7) with b the angles of B1 and B7 from the strap's
+    reverse, is at most that residual, so |b1 - b7| <= 0.1 N / (T min(cos b1, cos b7))."""
     d = _ring_on_a_strap(three_point)
     r = _quiet(d)
     model = pack(d)
     t = _pages(r, "B1 upper torso belt", "resultant force [lb]") * LB
     t6 = _pages(r, "B6 ring 1 strap", "resultant force [lb]") * LB
-    k = int(np.argmax(t))
-    rings = r.histories["elements"][k, L.EL_RING:L.EL_RING + 4].reshape(2, 2)
-    routes = {x.name: x.points for x in belt_routes(model.belts, model.linkage, r.histories["q"][k], r.vehicle[k],
-                                                    rings)}
-    ring = routes["B6 ring 1 strap"][1]
+    loaded = np.flatnonzero(t > 100.0 * LB)
+    assert len(loaded) > 10
+    for k in loaded:
+        rings = r.histories["elements"][k, L.EL_RING:L.EL_RING + 4].reshape(2, 2)
+        routes = {x.name: x.points for x in belt_routes(model.belts, model.linkage, r.histories["q"][k],
+                                                        r.vehicle[k], rings)}
+        ring = routes["B6 ring 1 strap"][1]
 
-    def unit(p):
-        return (p - ring) / np.linalg.norm(p - ring)
+        def unit(p, ring=ring):
+            return (p - ring) / np.linalg.norm(p - ring)
 
-    u1, u7, u6 = (unit(routes["B1 upper torso belt"][1]), unit(routes["B7 upper anchor belt"][0]),
-                  unit(routes["B6 ring 1 strap"][0]))
-    assert np.linalg.norm(t[k] * (u1 + u7) + t6[k] * u6) < 0.1 + 1e-9
-    assert math.acos(np.dot(u6, u1)) == pytest.approx(math.acos(np.dot(u6, u7)), abs=1e-3)
-    assert abs(energy_account(r).residual[-1]) < 0.01 * energy_account(r).put_in[-1]
+        u1, u7, u6 = (unit(routes["B1 upper torso belt"][1]), unit(routes["B7 upper anchor belt"][0]),
+                      unit(routes["B6 ring 1 strap"][0]))
+        assert np.linalg.norm(t[k] * (u1 + u7) + t6[k] * u6) < 0.1 + 1e-9
+        b1, b7 = math.pi - math.acos(np.dot(u6, u1)), math.pi - math.acos(np.dot(u6, u7))
+        assert abs(b1 - b7) <= 0.1 / (t[k] * min(math.cos(b1), math.cos(b7))) + 1e-12
+    account = energy_account(r)
+    assert abs(account.residual[-1]) < 0.01 * account.put_in[-1]
 
 
 def test_a_ring_balance_that_cannot_converge_stops_the_run_with_its_residual(three_point):

@@ -256,12 +256,12 @@ def away(segments, work, s, ring):
 
 
 @jit
-def ring_force(segments, work, pieces, ring):
-    """``sum_s T_s u_s`` [N] over the segments with an end at ``ring``: the net pull on it."""
+def ring_force(segments, work, pieces, ring, skip=-1):
+    """``sum_s T_s u_s`` [N] over the segments with an end at ``ring`` (but ``skip``): the net pull on it."""
     fx = 0.0
     fz = 0.0
     for s in range(N_SEGMENT):
-        if segments[s, SG_ON] == 0.0:
+        if segments[s, SG_ON] == 0.0 or s == skip:
             continue
         ux, uz = away(segments, work, s, ring)
         t = pieces[int(segments[s, SG_PIECE]), PW_TENSION]
@@ -274,15 +274,7 @@ def ring_force(segments, work, pieces, ring):
 def ring_load(segments, work, pieces, ring):
     """Ring equilibrium tension [N]: the pull on ``ring`` of its segments other than its ring strap
     (B6 for R1, B5 for R2), which the strap, or the vehicle for a fixed ring, balances."""
-    fx = 0.0
-    fz = 0.0
-    for s in range(N_SEGMENT):
-        if segments[s, SG_ON] == 0.0 or s == RING_STRAPS[ring]:
-            continue
-        ux, uz = away(segments, work, s, ring)
-        t = pieces[int(segments[s, SG_PIECE]), PW_TENSION]
-        fx += t * ux
-        fz += t * uz
+    fx, fz = ring_force(segments, work, pieces, ring, RING_STRAPS[ring])
     return math.sqrt(fx * fx + fz * fz)
 
 
