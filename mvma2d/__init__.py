@@ -8,11 +8,13 @@ Public API::
     result.energy()            # the energy account and its residual
     mvma2d.check_step(deck)    # does halving the integration step change the result?
     mvma2d.sweep(deck, {"controls.integration_step": [1.0, 0.5]})   # variants (on Dask) -> a table
+    mvma2d.calibrate(deck, {"friction[0].mu0": (0.1, 0.5)}, mvma2d.Target(test, 4, "position"))
     result.to_csv("out/")
     result.save("run.npz"); mvma2d.load_result("run.npz")
     mvma2d.save_deck(deck, "example1.toml")
 """
 
+from mvma2d.calibration import Target, calibrate
 from mvma2d.deck.model import Deck
 from mvma2d.errors import DeckError, DeckIssue, DeckWarning, ResultFileError, SimulationError
 from mvma2d.io.decks import load_deck, save_deck
@@ -23,4 +25,5 @@ from mvma2d.sweeps import sweep
 
 __version__ = "0.1.0"
 __all__ = ["Deck", "DeckError", "DeckIssue", "DeckWarning", "ResultFileError", "SimulationError", "Result",
-           "load_deck", "save_deck", "simulate", "check_step", "sweep", "load_result", "__version__"]
+           "load_deck", "save_deck", "simulate", "check_step", "sweep", "calibrate", "Target", "load_result",
+           "__version__"]

@@ -21,6 +21,7 @@ from __future__ import annotations
 import copy
 import dataclasses
 import difflib
+import functools
 import itertools
 import math
 import os
@@ -37,7 +38,7 @@ from mvma2d.deck.serialize import from_plain, to_plain
 from mvma2d.deck.structure import check_structure
 from mvma2d.errors import DeckError, DeckWarning, SimulationError
 
-__all__ = ["sweep", "grid", "latin_hypercube", "with_field", "summary_measures", "RESIDUAL_BOUND", "HIC_BOUND"]
+__all__ = ["sweep", "grid", "latin_hypercube", "with_field", "summary_measures", "Engine", "RESIDUAL_BOUND", "HIC_BOUND"]
 
 #: energy residual, as a fraction of the energy put in, beyond which a completed run is flagged
 RESIDUAL_BOUND = 0.01
@@ -223,8 +224,9 @@ def _implausible(measures: dict) -> str:
     return "; ".join(flags)
 
 
-def run_variant(deck: Deck, fields: Mapping, measures: Callable | None = None) -> dict:
-    """Simulate the variant ``fields`` of ``deck`` and summarize it (``deck`` is not changed)."""
+def simulate_variant(deck: Deck, fields: Mapping):
+    """``(row, result)`` for the variant ``fields`` of ``deck`` (which is not changed): ``row`` holds
+    status, message and failure time [ms]; ``result`` is None unless the run completed."""
     from mvma2d.deck.validate import validate
     from mvma2d.simulate import simulate
 
@@ -233,30 +235,38 @@ def run_variant(deck: Deck, fields: Mapping, measures: Callable | None = None) -
         for key, value in fields.items():
             deck = with_field(deck, key, value)
     except (KeyError, ValueError, TypeError) as exc:
-        return dict(row, status="deck error", message=str(exc.args[0]) if exc.args else repr(exc))
+        return dict(row, status="deck error", message=str(exc.args[0]) if exc.args else repr(exc)), None
     # the base deck's shape was checked once; its variant changes numbers only
     errors = [i for i in validate(deck, structure=False) if i.severity == "error"]
     if errors:
-        return dict(row, status="deck error", message="; ".join(str(i) for i in errors))
+        return dict(row, status="deck error", message="; ".join(str(i) for i in errors)), None
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", DeckWarning)
         try:
-            result = simulate(deck, validated=True)
+            return row, simulate(deck, validated=True)
         except DeckError as exc:
-            return dict(row, status="deck error", message=str(exc))
+            return dict(row, status="deck error", message=str(exc)), None
         except SimulationError as exc:
-            return dict(row, status="stopped", message=str(exc), **{"failure time [ms]": exc.time_ms})
+            return dict(row, status="stopped", message=str(exc), **{"failure time [ms]": exc.time_ms}), None
+
+
+def run_variant(deck: Deck, fields: Mapping, measures: Callable | None = None) -> dict:
+    """Simulate the variant ``fields`` of ``deck`` and summarize it as one row of a sweep's table."""
+    row, result = simulate_variant(deck, fields)
+    if result is None:
+        return row
     values = summary_measures(result)
     if measures is not None:
         values.update(measures(result))
     return dict(row, **values, implausible=_implausible(values))
 
 
-def run_chunk(plain: dict, rows: list[tuple[int, dict]], measures: Callable | None = None) -> list[tuple[int, dict]]:
-    """Run a chunk of ``(index, fields)`` variants of one deck (plain data, :func:`to_plain`): what a
-    worker does with one task. The deck is rebuilt once per worker and kept for its later chunks."""
+def run_chunk(plain: dict, rows: list[tuple[int, dict]], task: Callable) -> list[tuple[int, object]]:
+    """``task(deck, fields)`` for a chunk of ``(index, fields)`` variants of one deck (plain data,
+    :func:`to_plain`): what a worker does with one Dask task. The deck is rebuilt once per worker and
+    kept for its later chunks."""
     deck = _worker_deck(plain)
-    return [(i, run_variant(deck, fields, measures)) for i, fields in rows]
+    return [(i, task(deck, fields)) for i, fields in rows]
 
 
 _LAST: list = []   # [(plain, deck)]: the last deck a worker rebuilt, with the plain data it came from
@@ -268,6 +278,72 @@ def _worker_deck(plain: dict) -> Deck:
     if not _LAST or _LAST[0][0] is not plain:
         _LAST[:] = [(plain, from_plain(Deck, plain))]
     return _LAST[0][1]
+
+
+class Engine:
+    """Where the variants of one deck run: serially in this process (``client=False``), on a Dask
+    LocalCluster of one single-threaded process per core that the engine starts and closes
+    (``None``), or on a cluster (a scheduler address or a ``dask.distributed.Client``). The deck
+    goes to the workers once, in its plain-data form, however many batches :meth:`map` runs.
+    Use it as a context manager."""
+
+    def __init__(self, deck: Deck, client=None):
+        self.deck, self.client, self._own, self._plain = deck, None, [], None
+        if client is False:
+            return
+        from dask.distributed import Client, LocalCluster
+
+        if client is None:
+            cluster = LocalCluster(n_workers=os.cpu_count() or 1, threads_per_worker=1, processes=True,
+                                   dashboard_address=None)
+            client = Client(cluster)
+            self._own = [client, cluster]
+        elif isinstance(client, str):
+            client = Client(client)
+            self._own = [client]
+        self.client = client
+
+    @property
+    def workers(self) -> int:
+        return 1 if self.client is None else len(self.client.scheduler_info().get("workers", {})) or 1
+
+    def map(self, rows: list[tuple[int, dict]], task: Callable, *, chunk: int | None = None,
+            done: Callable[[int], None] | None = None) -> dict[int, object]:
+        """``{index: task(deck, fields)}`` for every ``(index, fields)`` of ``rows``; ``done(n)`` is
+        called as results arrive. ``task`` must be picklable (a module function or a partial of one)."""
+        out: dict[int, object] = {}
+        if self.client is None:
+            for i, fields in rows:
+                out[i] = task(self.deck, fields)
+                if done:
+                    done(1)
+            return out
+        from dask.distributed import as_completed
+
+        if self._plain is None:
+            # in a list: a dict given to scatter is a mapping of keys to data, and its keys
+            # ("materials", ...) would be shared by every deck sent to the cluster
+            self._plain = self.client.scatter([to_plain(self.deck)], broadcast=True)[0]
+        size = _chunks(len(rows), self.workers, chunk)
+        futures = [self.client.submit(run_chunk, self._plain, rows[k:k + size], task, pure=False)
+                   for k in range(0, len(rows), size)]
+        for future in as_completed(futures):
+            part = future.result()
+            out.update(part)
+            if done:
+                done(len(part))
+        return out
+
+    def close(self) -> None:
+        for thing in self._own:
+            thing.close()
+        self._own = []
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
 
 
 def _design(variants) -> pd.DataFrame:
@@ -323,45 +399,14 @@ def sweep(deck: Deck, variants, *, client=None, measures: Callable | None = None
         _child_path(deck, key)
     rows = [(i, {k: v for k, v in zip(design.columns, values, strict=True)})
             for i, values in enumerate(design.itertuples(index=False, name=None))]
-    results: dict[int, dict] = {}
     bar = tqdm(total=len(rows), disable=not progress, desc="sweep", unit="run")
     try:
-        if client is False:
-            for i, fields in rows:
-                results[i] = run_variant(deck, fields, measures)
-                bar.update(1)
-        else:
-            _on_dask(client, to_plain(deck), rows, measures, chunk, results, bar)
+        with Engine(deck, client) as engine:
+            results = engine.map(rows, functools.partial(run_variant, measures=measures), chunk=chunk,
+                                 done=bar.update)
     finally:
         bar.close()
     table = pd.concat([design, pd.DataFrame([results[i] for i in range(len(rows))])], axis=1)
     table["implausible"] = table["implausible"].fillna("") if "implausible" in table else ""
     first = list(design.columns) + ["status", "message", "failure time [ms]"]
     return table[first + [c for c in table.columns if c not in first and c != "implausible"] + ["implausible"]]
-
-
-def _on_dask(client, plain, rows, measures, chunk, results, bar) -> None:
-    from dask.distributed import Client, LocalCluster, as_completed
-
-    own = []
-    if client is None:
-        cluster = LocalCluster(n_workers=os.cpu_count() or 1, threads_per_worker=1, processes=True,
-                               dashboard_address=None)
-        client = Client(cluster)
-        own = [client, cluster]
-    elif isinstance(client, str):
-        client = Client(client)
-        own = [client]
-    try:
-        workers = len(client.scheduler_info().get("workers", {})) or 1
-        size = _chunks(len(rows), workers, chunk)
-        deck = client.scatter(plain, broadcast=True)
-        futures = [client.submit(run_chunk, deck, rows[k:k + size], measures, pure=False)
-                   for k in range(0, len(rows), size)]
-        for future in as_completed(futures):
-            for i, row in future.result():
-                results[i] = row
-                bar.update(1)
-    finally:
-        for thing in own:
-            thing.close()

@@ -114,13 +114,36 @@ def test_a_variant_that_breaks_the_deck_is_a_row(example_1):
     assert "output step" in table.loc[1, "message"]
 
 
+def _count_rebuilds():
+    """On a worker: count how often the sweep's deck cache misses."""
+    from mvma2d import sweeps
+
+    original = sweeps._worker_deck
+    sweeps.REBUILDS = 0
+
+    def counting(plain):
+        sweeps.REBUILDS += not (sweeps._LAST and sweeps._LAST[0][0] is plain)
+        return original(plain)
+
+    sweeps._worker_deck = counting
+
+
+def _rebuilds():
+    from mvma2d import sweeps
+
+    return sweeps.REBUILDS
+
+
 def test_a_local_cluster_gives_the_serial_table_bit_for_bit(example_1):
     serial = sweep(example_1, DIVERGING, client=False, progress=False)
     from dask.distributed import Client, LocalCluster
 
     with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None) as cluster, \
             Client(cluster) as client:
+        client.run(_count_rebuilds)
         parallel = sweep(example_1, DIVERGING, client=client, progress=False, chunk=1)
+        # each worker rebuilt the deck for its first chunk only (the deck is scattered as one object)
+        assert max(client.run(_rebuilds).values()) == 1
         # a second sweep of another base deck on the same workers: they rebuild it, not reuse the first
         other = with_field(example_1, "curves.CSTAT.points[1][1]", 1500.0)
         again = sweep(other, {"controls.integration_step": [1.0]}, client=client, progress=False)

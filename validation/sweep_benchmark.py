@@ -17,7 +17,7 @@ sys.path.insert(0, str(ROOT))
 
 import mvma2d  # noqa: E402
 from mvma2d.deck.serialize import to_plain  # noqa: E402
-from mvma2d.sweeps import latin_hypercube, run_chunk, sweep  # noqa: E402
+from mvma2d.sweeps import latin_hypercube, run_chunk, run_variant, sweep  # noqa: E402
 
 #: four fields of Example 1: the cushion's stiffness, the knee bar's place, the integration step is kept
 BOUNDS = {"curves.CSTAT.points[2][1]": (1200.0, 1800.0),
@@ -67,7 +67,7 @@ def main(n: int = 200) -> None:
           f"simulate, measures and table included; {(serial['status'] == 'completed').sum()} completed)")
     with LocalCluster(n_workers=cores, threads_per_worker=1, processes=True, dashboard_address=None) as cluster, \
             Client(cluster) as client:
-        client.run(run_chunk, to_plain(deck), [(0, {})])   # every worker loads the kernels once
+        client.run(run_chunk, to_plain(deck), [(0, {})], run_variant)   # every worker loads the kernels once
         t = time.perf_counter()
         table = sweep(deck, latin_hypercube(BOUNDS, n, seed=4), client=client, progress=False)
         rate = n / (time.perf_counter() - t) * 60.0
