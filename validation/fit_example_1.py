@@ -191,7 +191,9 @@ def main() -> int:
                         "lower": {k: v[0] for k, v in FREE.items()},
                         "upper": {k: v[1] for k, v in FREE.items()}}).to_string())
     print(pd.DataFrame({"guess": guess, "fitted": found}).round(3).to_string())
-    print(f"energy residual: {energy['residual fraction'].abs().max():.2e} of the energy put in")
+    worst = energy["residual fraction"].abs()
+    print(f"energy residual: at worst {worst.max():.2e} of the energy put in "
+          f"({energy['time [ms]'][worst.idxmax()]:g} ms), {worst.iloc[-1]:.2e} at the end")
     if args.write:
         text = header(base, values, found, guess, f"Search: {args.n} Latin hypercube designs (seed {args.seed}), "
                       f"then least squares; the best: {how}.") + deck_text(fitted, "cards")
