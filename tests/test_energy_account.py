@@ -286,3 +286,12 @@ def test_every_energy_slot_of_the_state_reaches_the_account():
         assert moved_residual == (advanced.model.belts.bodies[b] >= 0), advanced.model.belts.names[b]
     loaded = int(np.argmax(np.nan_to_num(example_2.histories["contacts"][..., L.CO_NORMAL]).max(axis=0)))
     assert all(moved("contact_energy", (loaded, c)) for c in range(L.N_CONTACT_ENERGY))
+
+
+def test_the_account_is_computed_once_per_result_and_again_for_new_histories(example_1):
+    account = energy_account(example_1)
+    assert energy_account(example_1) is account
+    other = Result(example_1.deck, dict(example_1.histories), example_1.gravity, example_1.output_every)
+    again = energy_account(other)
+    assert again is not account
+    np.testing.assert_array_equal(again.residual, account.residual)

@@ -49,3 +49,20 @@ def test_inertial_state_is_the_vehicle_frame_rotated_and_moving(pitched):
     assert m.qd0[L.Z2] == pytest.approx(w * (-x * math.cos(th) - z * math.sin(th)), rel=1e-14)
     assert m.q0[L.TH2] == pytest.approx(math.radians(97.5) + th, rel=1e-15)
     assert m.qd0[L.TH2] == w
+
+
+def test_remembered_tangent_masses_are_the_computed_ones_for_each_variant():
+    """A pack remembers the tangent masses of its last inputs: a variant that changes an ellipse gets
+    its own, equal to a fresh computation, and the base deck gets its first values back bit for bit."""
+    from mvma2d.pack import contacts, pack
+    from mvma2d.sweeps import with_field
+
+    deck = mvma2d.load_deck(DECKS / "tutorial_example_1.dat")
+    first = pack(deck).contacts.ellipses[:, L.CE_TANGENT_MASS].copy()
+    bigger = with_field(deck, "ellipses.HIP.semi_axis_along", 6.0)
+    model = pack(bigger)
+    e = model.contacts.ellipse_names.index("HIP")
+    fresh = contacts.tangent_masses(model.contacts.ellipses, model.q0, model.linkage)
+    np.testing.assert_array_equal(model.contacts.ellipses[:, L.CE_TANGENT_MASS], fresh)
+    assert fresh[e] != first[e]
+    np.testing.assert_array_equal(pack(deck).contacts.ellipses[:, L.CE_TANGENT_MASS], first)

@@ -142,13 +142,30 @@ def contact_model(deck: Deck, q0: np.ndarray, linkage: np.ndarray, vehicle0: np.
         shared.largest, shared.smallest, shared.limit, shared.rigid_region_stiffness, shared.rigid_body_stiffness]
     controls[L.CC_FRICTION_SPEED] = c.friction_speed_threshold * units.to_si("velocity", system)
     controls[L.CC_STEP] = step
-    ellipses[:, L.CE_TANGENT_MASS] = tangent_masses(ellipses, q0, linkage)
+    ellipses[:, L.CE_TANGENT_MASS] = _tangent_masses_of(ellipses[:, :L.CE_TANGENT_MASS], q0, linkage)
     model = ContactModel(np.ascontiguousarray(ellipses), segments, motion_arr, motion_start,
                          np.asarray(pairs, dtype=np.int64).reshape(-1, 2),
                          np.asarray(body_pairs, dtype=np.int64).reshape(-1, 2), friction, mats.materials,
                          mats.curves, mats.points, controls, ellipse_names, segment_names, mats.rows)
     _default_penetration_limits(model, q0, linkage, vehicle0, t0, impact_speed * step)
     return model
+
+
+_TANGENT_MASSES: dict[bytes, np.ndarray] = {}
+
+
+def _tangent_masses_of(ellipses: np.ndarray, q0: np.ndarray, linkage: np.ndarray) -> np.ndarray:
+    """:func:`tangent_masses`, remembered for the last few inputs: the variants of a sweep rarely
+    change the ellipses, the posture or the linkage, and this is most of a pack's time (6 of 8 ms
+    for Example 1). Remembered, not recomputed more cheaply: a result that differs by rounding
+    moves a run's histories by chaotic amplification (up to 3e-3 of an array's range, measured)."""
+    key = b"".join(np.ascontiguousarray(a, dtype=np.float64).tobytes() for a in (ellipses, q0, linkage)) \
+        + np.int64(ellipses.shape[0]).tobytes()
+    if key not in _TANGENT_MASSES:
+        if len(_TANGENT_MASSES) >= 8:
+            _TANGENT_MASSES.pop(next(iter(_TANGENT_MASSES)))
+        _TANGENT_MASSES[key] = tangent_masses(ellipses, q0, linkage)
+    return _TANGENT_MASSES[key].copy()
 
 
 def tangent_masses(ellipses: np.ndarray, q0: np.ndarray, linkage: np.ndarray, samples: int = 16) -> np.ndarray:

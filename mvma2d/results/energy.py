@@ -103,7 +103,17 @@ def kinetic_energies(linkage: np.ndarray, q: np.ndarray, qd: np.ndarray, vehicle
 
 
 def energy_account(result) -> EnergyAccount:
-    """The energy account of a run (SI)."""
+    """The energy account of a run (SI), computed once per result (the run's check, its summary
+    and its tables all read it)."""
+    cached = result.__dict__.get("_energy_account")
+    if cached is not None and cached[0] is result.deck and cached[1] is result.histories:
+        return cached[2]
+    account = _energy_account(result)
+    result.__dict__["_energy_account"] = (result.deck, result.histories, account)
+    return account
+
+
+def _energy_account(result) -> EnergyAccount:
     run = RunView(result, 0, False)
     n = run.n
     e = result.histories["energy"][:n]
