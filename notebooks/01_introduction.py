@@ -47,6 +47,7 @@ import mvma2d
 from mvma2d.plot import stick
 from mvma2d.plot.histories import plot_category
 from mvma2d.results.categories import TITLES
+from mvma2d.widgets.explore import explore
 
 ROOT = next(p for p in [Path.cwd(), *Path.cwd().parents] if (p / "decks").is_dir())
 DECKS = ROOT / "decks"
@@ -142,8 +143,8 @@ def show(time_ms=100.0):
             "head down [in]": round(float(HEAD_Z[k] - HEAD_Z[0]), 2)}
 
 
-widgets.interactive(show, time_ms=widgets.FloatSlider(value=100.0, min=0.0, max=200.0, step=5.0,
-                                                      continuous_update=False, description="time [ms]"))
+explore(show, time_ms=widgets.FloatSlider(value=100.0, min=0.0, max=200.0, step=5.0,
+                                          continuous_update=False, description="time [ms]"))
 
 # %% [markdown]
 # At 100 ms, the head has moved well forward: the knee bar holds the legs, and the torso pivots

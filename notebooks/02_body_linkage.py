@@ -45,6 +45,7 @@ from IPython.display import display
 
 import mvma2d
 from mvma2d.deck.model import BODY_NAMES, JOINT_NAMES
+from mvma2d.widgets.explore import explore
 
 ROOT = next(p for p in [Path.cwd(), *Path.cwd().parents] if (p / "decks").is_dir())
 warnings.simplefilter("ignore", mvma2d.DeckWarning)
@@ -151,13 +152,18 @@ axes[1].set(xlabel="knee angle [deg]", ylabel="joint-stop torque [in-lb]",
 # rebound angular velocities. R = 1 gives back all the stop's stored energy; small R almost none.
 
 # %%
+BASELINE = knee_histories(kick)   # R = 0.5, as the deck has it
+
+
 def show(r_ratio=0.5):
     """Kick the knee into its stop with this R-ratio; return the approach and rebound speeds [deg/s]."""
     result = mvma2d.simulate(kicked(r_ratio))
     t, angle, rate, stop = knee_histories(result)
     fig, ax = plt.subplots(figsize=(6, 3.5))
-    ax.plot(t, rate)
+    ax.plot(BASELINE[0], BASELINE[2], color="0.6", lw=1, label="R = 0.5 (the deck)")
+    ax.plot(t, rate, label=f"R = {r_ratio:g}")
     ax.set(xlabel="time [ms]", ylabel="knee angle velocity [deg/s]", title=f"knee R-ratio {r_ratio:g}")
+    ax.legend()
     ax.axhline(0.0, color="k", lw=0.5)
     k = int(np.argmax(angle >= base.joints[5].resistance.upper_stop))   # the knee reaches its stop
     return {"approach [deg/s]": round(float(rate[k]), 1), "rebound [deg/s]": round(float(-rate[k:].min()), 1),
@@ -165,8 +171,8 @@ def show(r_ratio=0.5):
                 round(float(result.table(27)["knee joint-stop energy [in-lb]"].iloc[-1]), 1)}
 
 
-display(widgets.interactive(show, r_ratio=widgets.FloatSlider(value=0.5, min=0.05, max=1.0, step=0.05,
-                                                              continuous_update=False, description="R-ratio")))
+display(explore(show, r_ratio=widgets.FloatSlider(value=0.5, min=0.05, max=1.0, step=0.05,
+                                                  continuous_update=False, description="R-ratio")))
 
 # %%
 soft, elastic = show(0.1), show(1.0)

@@ -48,6 +48,7 @@ import pandas as pd
 from IPython.display import display
 
 import mvma2d
+from mvma2d.widgets.explore import explore
 
 ROOT = next(p for p in [Path.cwd(), *Path.cwd().parents] if (p / "decks").is_dir())
 warnings.simplefilter("ignore", mvma2d.DeckWarning)
@@ -115,6 +116,9 @@ axes[1, 1].legend();
 # a factor and returns the largest neck elongation and axial force.
 
 # %%
+BASELINE = mvma2d.simulate(base).table(21)   # card 213 as the deck has it
+
+
 def show(stiffness_factor=1.0):
     """Head jerk with card 213's springs scaled; return the peak neck elongation [in] and force [lb]."""
     deck = copy.deepcopy(base)
@@ -123,13 +127,15 @@ def show(stiffness_factor=1.0):
     result = mvma2d.simulate(deck)
     neck, forces = result.table(21), result.table(37)
     fig, ax = plt.subplots(figsize=(6, 3.5))
-    ax.plot(neck["time [ms]"], neck["neck elongation [in]"])
+    ax.plot(BASELINE["time [ms]"], BASELINE["neck elongation [in]"], color="0.6", lw=1, label="card 213 x 1")
+    ax.plot(neck["time [ms]"], neck["neck elongation [in]"], label=f"card 213 x {stiffness_factor:g}")
+    ax.legend()
     ax.set(xlabel="time [ms]", ylabel="neck elongation [in]", title=f"card 213 x {stiffness_factor:g}")
     return {"peak elongation [in]": round(float(neck["neck elongation [in]"].max()), 3),
             "peak axial force [lb]": round(float(forces["neck axial force [lb]"].abs().max()), 1)}
 
 
-display(widgets.interactive(show, stiffness_factor=widgets.FloatLogSlider(
+display(explore(show, stiffness_factor=widgets.FloatLogSlider(
     value=1.0, base=10, min=-1, max=1, step=0.1, continuous_update=False, description="x card 213")))
 
 # %%

@@ -42,6 +42,7 @@ from mvma2d.core import layout as L
 from mvma2d.deck.model import BODY_NAMES
 from mvma2d.plot import stick
 from mvma2d.plot.printer_plot import deck_geometry, printer_plot_deck
+from mvma2d.widgets.explore import explore
 
 ROOT = next(p for p in [Path.cwd(), *Path.cwd().parents] if (p / "decks").is_dir())
 warnings.simplefilter("ignore", mvma2d.DeckWarning)
@@ -149,8 +150,8 @@ def show(hip_radius=4.5):
             "total upward force [lb]": round(float(upward), 1)}
 
 
-display(widgets.interactive(show, hip_radius=widgets.FloatSlider(value=4.5, min=3.5, max=5.0, step=0.1,
-                                                                 continuous_update=False, description="HIP radius")))
+display(explore(show, hip_radius=widgets.FloatSlider(value=4.5, min=3.5, max=5.0, step=0.1,
+                                                     continuous_update=False, description="HIP radius")))
 
 # %%
 smaller, given, larger = show(4.0), show(4.5), show(5.0)

@@ -43,6 +43,7 @@ from IPython.display import display
 import mvma2d
 from mvma2d.core.contact import edge_factor
 from mvma2d.plot import stick
+from mvma2d.widgets.explore import explore
 
 ROOT = next(p for p in [Path.cwd(), *Path.cwd().parents] if (p / "decks").is_dir())
 warnings.simplefilter("ignore", mvma2d.DeckWarning)
@@ -163,8 +164,8 @@ def show(intrusion=1.0):
             "TOE on DASH [lb]": peak(table, "TOE", "DASH"), "HEEL on FLOOR [lb]": peak(table, "HEEL", "FLOOR")}
 
 
-display(widgets.interactive(show, intrusion=widgets.FloatSlider(value=1.0, min=0.0, max=1.5, step=0.25,
-                                                                continuous_update=False, description="intrusion")))
+display(explore(show, intrusion=widgets.FloatSlider(value=1.0, min=0.0, max=1.5, step=0.25,
+                                                    continuous_update=False, description="intrusion")))
 
 # %%
 none, given, more = show(0.0), show(1.0), show(1.5)

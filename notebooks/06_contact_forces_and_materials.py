@@ -50,6 +50,7 @@ from mvma2d.deck.model import Interaction, Region, Segment, SegmentPosition
 from mvma2d.deck.validate import curve_value
 from mvma2d.pack import pack_materials
 from mvma2d.plot.printer_plot import deck_geometry
+from mvma2d.widgets.explore import explore
 
 ROOT = next(p for p in [Path.cwd(), *Path.cwd().parents] if (p / "decks").is_dir())
 IN, LB = 0.0254, 4.4482216152605     # m per in, N per lb
@@ -194,6 +195,9 @@ hip_args = (ellipse_materials.materials, ellipse_materials.rows["HIPMATL"], elli
             ellipse_materials.points)
 
 
+BASELINE = drop(0.1)[1].table(4)   # G = 0.1, as the deck has it
+
+
 def show(g_ratio=0.1):
     """Drop test with this G-ratio: turnaround, permanent set, compatibility, rebound speed."""
     deck, result = drop(g_ratio)
@@ -206,7 +210,8 @@ def show(g_ratio=0.1):
     limit = (1.0 - g_ratio) * xmax * f_max / (2.0 * a_l)
     rebound = -float(result.table(48)["hip z velocity [in/s]"].min())
     fig, ax = plt.subplots(figsize=(6, 3.6))
-    ax.plot(d, f)
+    ax.plot(BASELINE["ellipse deflection [in]"], BASELINE["normal force [lb]"], color="0.6", lw=1, label="G = 0.1")
+    ax.plot(d, f, label=f"G = {g_ratio:g}")
     ax.axvline(g_ratio * xmax, color="k", ls=":", label="permanent set G x")
     ax.set(xlabel="HIP deflection [in]", ylabel="normal force [lb]", title=f"G = {g_ratio:g}")
     ax.legend()
@@ -215,8 +220,8 @@ def show(g_ratio=0.1):
             "rebound [in/s]": round(rebound, 1), "(rebound/impact)^2": round((rebound / IMPACT) ** 2, 2)}
 
 
-display(widgets.interactive(show, g_ratio=widgets.FloatSlider(value=0.1, min=0.0, max=0.95, step=0.05,
-                                                              continuous_update=False, description="G-ratio")))
+display(explore(show, g_ratio=widgets.FloatSlider(value=0.1, min=0.0, max=0.95, step=0.05,
+                                                  continuous_update=False, description="G-ratio")))
 
 # %%
 low, middle, high = show(0.1), show(0.5), show(0.9)

@@ -40,6 +40,7 @@ from mvma2d.positioning import (
     solve_equilibrium,
     weights_to_balance,
 )
+from mvma2d.widgets.explore import explore
 
 warnings.simplefilter("ignore", mvma2d.DeckWarning)
 ROOT = next(p for p in [Path.cwd(), *Path.cwd().parents] if (p / "decks").is_dir())
@@ -113,7 +114,8 @@ def upward_force_at(z2=deck.initial.z2):
     return r.upward_force
 
 
-w.interactive(upward_force_at, z2=w.FloatSlider(value=deck.initial.z2, min=-23.0, max=-20.0, step=0.05))
+explore(lambda z2: {"upward contact force [lb]": round(upward_force_at(z2), 1)},
+        z2=w.FloatSlider(value=deck.initial.z2, min=-23.0, max=-20.0, step=0.05))
 
 # %%
 lifted = upward_force_at(deck.initial.z2 - 0.4)

@@ -42,6 +42,7 @@ from IPython.display import display
 import mvma2d
 from mvma2d.plot.histories import plot_category
 from mvma2d.results.vehicle import crash_pulse
+from mvma2d.widgets.explore import explore
 
 ROOT = next(p for p in [Path.cwd(), *Path.cwd().parents] if (p / "decks").is_dir())
 warnings.simplefilter("ignore", mvma2d.DeckWarning)
@@ -93,6 +94,9 @@ fig = plot_category(result, 1, columns=["horizontal displacement [in]", "horizon
 # about 0.91 the vehicle would not come to rest from 30 mph and "crush" would lose its meaning.
 
 # %%
+BASELINE = mvma2d.simulate(base).table(6)   # card 602 as printed
+
+
 def show(pulse_scale=1.0):
     """Example 1 with card 602 scaled: the pulse's numbers and the chest's peak acceleration."""
     deck = copy.deepcopy(base)
@@ -101,15 +105,17 @@ def show(pulse_scale=1.0):
     p = crash_pulse(run)
     chest = run.table(6)
     fig, ax = plt.subplots(figsize=(6, 3.2))
-    ax.plot(chest["time [ms]"], chest["chest resultant acceleration [g]"])
+    ax.plot(BASELINE["time [ms]"], BASELINE["chest resultant acceleration [g]"], color="0.6", lw=1, label="pulse x 1")
+    ax.plot(chest["time [ms]"], chest["chest resultant acceleration [g]"], label=f"pulse x {pulse_scale:g}")
+    ax.legend()
     ax.set(xlabel="time [ms]", ylabel="chest resultant [g]", title=f"pulse x {pulse_scale:g}")
     return {"delta-V [mph]": round(p["delta-V"], 2), "peak [g]": round(p["peak acceleration"], 2),
             "crush [in]": round(p["crush"], 2),
             "chest peak [g]": round(float(chest["chest resultant acceleration [g]"].max()), 1)}
 
 
-display(widgets.interactive(show, pulse_scale=widgets.FloatSlider(value=1.0, min=0.95, max=1.5, step=0.05,
-                                                                  continuous_update=False, description="pulse x")))
+display(explore(show, pulse_scale=widgets.FloatSlider(value=1.0, min=0.95, max=1.5, step=0.05,
+                                                      continuous_update=False, description="pulse x")))
 
 # %%
 given, harder = show(1.0), show(1.25)

@@ -55,6 +55,7 @@ from mvma2d.deck.model import BODY_NAMES, Ring
 from mvma2d.pack import belt_routes, pack, vehicle_at
 from mvma2d.plot import stick
 from mvma2d.plot.belts import plot_belts
+from mvma2d.widgets.explore import explore
 
 ROOT = next(p for p in [Path.cwd(), *Path.cwd().parents] if (p / "decks").is_dir())
 REFERENCE = ROOT / "validation" / "reference"  # the tutorial's printed tables as CSV
@@ -197,12 +198,11 @@ def limiter(level=1500.0):
     ax.set(title="chest resultant acceleration", xlabel="time [ms]", ylabel=col.split("[")[-1].rstrip("]"))
     ax.legend()
     plt.show()
-    print(out)
     return out
 
 
-display(widgets.interactive(limiter, level=widgets.FloatSlider(value=1500.0, min=600.0, max=3000.0, step=100.0,
-                                                               continuous_update=False, description="limiter [lb]")))
+display(explore(limiter, level=widgets.FloatSlider(value=1500.0, min=600.0, max=3000.0, step=100.0,
+                                                   continuous_update=False, description="limiter [lb]")))
 
 # %%
 sweep = pd.DataFrame([limiter(level) for level in (900.0, 1500.0, 2500.0)]).set_index("limiter [lb]")
@@ -235,6 +235,9 @@ assert abs(sweep.loc[1500.0, "peak tension [lb]"] - 1584.1) < 1.0      # Example
 three_point = mvma2d.load_deck(ROOT / "decks" / "advanced_belt_example.dat")
 
 
+FRICTIONLESS = mvma2d.simulate(three_point).belts().query("belt == 'B1 upper torso belt'")
+
+
 def d_ring(friction=0.0):
     """The three-point belt with D-ring friction ``friction``: peak tensions either side [lb]."""
     d = copy.deepcopy(three_point)
@@ -250,18 +253,19 @@ def d_ring(friction=0.0):
            "peak D-ring load [lb]": round(float(shoulder["ring equilibrium tension [lb]"].max()), 1),
            **{k: round(float(v), 1) for k, v in injury(r).items()}}
     fig, ax = plt.subplots(figsize=(6, 3))
+    ax.plot(FRICTIONLESS["time [ms]"], FRICTIONLESS["resultant force [lb]"], color="0.6", lw=1,
+            label="B1, frictionless ring")
     ax.plot(shoulder["time [ms]"], shoulder["resultant force [lb]"], label="B1 shoulder belt")
     ax.plot(reel["time [ms]"], reel["resultant force [lb]"], "--", label="B7 to the reel")
     ax.set(title=f"D-ring friction {friction:.2f}", xlabel="time [ms]", ylabel="tension [lb]")
     ax.legend()
     plt.show()
-    print(out)
     return out
 
 
-display(widgets.interactive(d_ring, friction=widgets.FloatSlider(value=0.0, min=0.0, max=0.6, step=0.05,
-                                                                 continuous_update=False,
-                                                                 description="D-ring mu")))
+display(explore(d_ring, friction=widgets.FloatSlider(value=0.0, min=0.0, max=0.6, step=0.05,
+                                                     continuous_update=False,
+                                                     description="D-ring mu")))
 
 # %%
 rings = pd.DataFrame([d_ring(mu) for mu in (0.0, 0.2, 0.4)]).set_index("friction")

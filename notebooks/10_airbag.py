@@ -65,6 +65,7 @@ import mvma2d
 from mvma2d.deck import units
 from mvma2d.deck.model import Airbag
 from mvma2d.plot import stick
+from mvma2d.widgets.explore import explore
 
 ROOT = next(p for p in [Path.cwd(), *Path.cwd().parents] if (p / "decks").is_dir())
 warnings.simplefilter("ignore", mvma2d.DeckWarning)
@@ -158,8 +159,8 @@ def show(time_ms=40.0):
             "head to panel [in]": round(gap(h, panel_points(t)), 2)}
 
 
-display(widgets.interactive(show, time_ms=widgets.FloatSlider(value=40.0, min=0.0, max=100.0, step=5.0,
-                                                              continuous_update=False, description="time [ms]")))
+display(explore(show, time_ms=widgets.FloatSlider(value=40.0, min=0.0, max=100.0, step=5.0,
+                                                  continuous_update=False, description="time [ms]")))
 
 # %%
 early, late = show(20.0), show(60.0)

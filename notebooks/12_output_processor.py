@@ -45,6 +45,7 @@ from mvma2d import printout
 from mvma2d.post.checks import exceedances
 from mvma2d.post.filters import cfc_filter, martin_graham, martin_graham_weights
 from mvma2d.post.injury import hic, severity_index, three_ms
+from mvma2d.widgets.explore import explore
 
 ROOT = next(p for p in [Path.cwd(), *Path.cwd().parents] if (p / "decks").is_dir())
 warnings.simplefilter("ignore", mvma2d.DeckWarning)
@@ -188,8 +189,8 @@ def show(cutoff=100.0):
             "filtered HIC": round(float(hic_row["value"]), 1)}
 
 
-display(widgets.interactive(show, cutoff=widgets.FloatSlider(value=100.0, min=20.0, max=300.0, step=10.0,
-                                                             continuous_update=False, description="cut-off [Hz]")))
+display(explore(show, cutoff=widgets.FloatSlider(value=100.0, min=20.0, max=300.0, step=10.0,
+                                                 continuous_update=False, description="cut-off [Hz]")))
 
 # %%
 low, high = show(30.0), show(300.0)

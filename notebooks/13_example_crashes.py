@@ -45,6 +45,7 @@ from mvma2d.plot.energy import plot_energy
 from mvma2d.plot.printer_plot import printer_plot
 from mvma2d.results.energy import energy_account
 from mvma2d.results.vehicle import crash_pulse
+from mvma2d.widgets.explore import explore
 
 ROOT = next(p for p in [Path.cwd(), *Path.cwd().parents] if (p / "decks").is_dir())
 REFERENCE = ROOT / "validation" / "reference"  # the tutorial's printed tables as CSV
@@ -165,6 +166,7 @@ def show(knee_bar_shift=0.0):
 
     fig, ax = plt.subplots(figsize=(6, 3.2))
     ax.plot(printed.index, printed["normal_lb"], "ko", ms=4, label="Figure 13-22")
+    ax.plot(ours.index, ours["normal force [lb]"], color="0.6", lw=1, label="knee bar as guessed")
     ax.plot(hip.index, force, label=f"knee bar {knee_bar_shift:+g} in")
     ax.set(xlim=(0, 100), xlabel="time [ms]", ylabel="HIP normal force [lb]")
     ax.legend()
@@ -172,8 +174,8 @@ def show(knee_bar_shift=0.0):
             "rms difference 35-70 ms [lb]": rms(35, 70), "rms difference 75-90 ms [lb]": rms(75, 90)}
 
 
-display(widgets.interactive(show, knee_bar_shift=widgets.FloatSlider(value=0.0, min=-2.0, max=4.0, step=0.5,
-                                                                     continuous_update=False, description="shift [in]")))
+display(explore(show, knee_bar_shift=widgets.FloatSlider(value=0.0, min=-2.0, max=4.0, step=0.5,
+                                                         continuous_update=False, description="shift [in]")))
 
 # %%
 given, forward = show(0.0), show(2.0)

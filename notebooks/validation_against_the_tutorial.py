@@ -47,6 +47,7 @@ from mvma2d.core import layout as L
 from mvma2d.core import materials as cm
 from mvma2d.plot.printer_plot import printer_plot
 from mvma2d.results.vehicle import crash_pulse
+from mvma2d.widgets.explore import explore
 
 ROOT = next(p for p in [Path.cwd(), *Path.cwd().parents] if (p / "decks").is_dir())
 sys.path.insert(0, str(ROOT))
@@ -272,6 +273,9 @@ for t, (column, _printed, corrected) in t1322.OCR_DAMAGED.items():
 VEHICLE_CSV = pd.read_csv(REFERENCE / "example1_vehicle_response.csv").set_index("time_ms")
 
 
+BASELINE = result.table(4).query("ellipse == 'HIP' and segment == 'CUSHION LINE 1'")   # the 1 ms step
+
+
 def show(integration_step=1.0):
     """Example 1 at another integration step [ms]: its differences from Figures 13-22 and 13-18."""
     deck = mvma2d.load_deck(ROOT / "decks" / "tutorial_example_1.dat")
@@ -284,6 +288,7 @@ def show(integration_step=1.0):
     printed_d = HIP_CSV.defl_line_in + HIP_CSV.defl_ellipse_in
     fig, ax = plt.subplots(figsize=(6, 3.2))
     ax.plot(HIP_CSV.index, HIP_CSV.normal_lb, "ko", ms=3, label="Figure 13-22")
+    ax.plot(BASELINE["time [ms]"], BASELINE["normal force [lb]"], color="0.6", lw=1, label="step 1 ms (the deck)")
     ax.plot(hip.index, hip["normal force [lb]"], label=f"step {integration_step:g} ms")
     ax.set(xlim=(0, 100), xlabel="time [ms]", ylabel="HIP normal force [lb]")
     ax.legend()
@@ -295,7 +300,7 @@ def show(integration_step=1.0):
             "peak normal force [lb]": round(float(hip["normal force [lb]"].max()), 1)}
 
 
-display(widgets.interactive(show, integration_step=widgets.SelectionSlider(
+display(explore(show, integration_step=widgets.SelectionSlider(
     options=[0.1, 0.25, 0.5, 1.0], value=1.0, continuous_update=False, description="step [ms]")))
 
 # %%

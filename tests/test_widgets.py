@@ -171,3 +171,42 @@ def test_ellipse_editor_saves_every_field_it_does_not_show(deck, tmp_path):
     def wider(d):
         d.ellipses["THIGH"].semi_axis_across = 3.5
     assert same_except(deck, again, wider)
+
+
+def test_explore_shows_the_numbers_a_callback_returns_beside_its_baseline():
+    """A "Try it" cell: the callback stays a plain function; the widget displays its numbers, and
+    after a control moves, the numbers at the starting values beside them."""
+    import ipywidgets
+
+    from mvma2d.widgets.explore import explore, numbers_table
+
+    calls = []
+
+    def show(r_ratio=0.5, steps=2):
+        calls.append((r_ratio, steps))
+        return {"rebound [deg/s]": 10.0 * r_ratio, "steps": steps}
+
+    w = explore(show, r_ratio=ipywidgets.FloatSlider(value=0.5, min=0.0, max=1.0, step=0.1), steps=(1, 5))
+    assert w.auto_display
+    assert calls == [(0.5, 2)]
+    assert w.result.loc["rebound [deg/s]", "value"] == 5.0
+    assert w.result.loc["steps", "value"] == 2 and isinstance(w.result.loc["steps", "value"], int)
+    w.children[0].value = 0.8
+    assert calls[-1] == (0.8, 2)
+    assert w.result.loc["rebound [deg/s]"].tolist() == [8.0, 5.0]
+    assert list(w.result.columns) == ["value", "baseline"]
+    with pytest.raises(TypeError, match="mapping"):
+        numbers_table(3.0)
+
+
+def test_explore_fails_where_it_is_built_if_its_first_call_fails():
+    """ipywidgets only logs a callback's error; a notebook cell whose "Try it" cannot draw must fail."""
+    import ipywidgets
+
+    from mvma2d.widgets.explore import explore
+
+    def show(x=1.0):
+        return 1.0 / (x - 1.0)
+
+    with pytest.raises(ZeroDivisionError):
+        explore(show, x=ipywidgets.FloatSlider(value=1.0, min=0.0, max=2.0))
