@@ -1,6 +1,7 @@
 """The editors' callbacks, driven directly and through their controls, as a notebook would."""
 
 import copy
+import time
 import warnings
 
 import numpy as np
@@ -210,3 +211,63 @@ def test_explore_fails_where_it_is_built_if_its_first_call_fails():
 
     with pytest.raises(ZeroDivisionError):
         explore(show, x=ipywidgets.FloatSlider(value=1.0, min=0.0, max=2.0))
+
+
+def test_posture_sliders_span_a_fine_range_around_the_loaded_posture(deck):
+    """Issue 17: +-30 deg and +-3 in around the loaded value in steps of 0.1 deg and 0.01 in, units in
+    the labels; the range control widens them, centred on the values now."""
+    editor = PostureEditor(deck)
+    lower = editor.sliders["lower_torso"]
+    assert (lower.min, lower.value, lower.max, lower.step) == pytest.approx((119.5, 149.5, 179.5, 0.1))
+    z2 = editor.sliders["Z2"]
+    assert (z2.min, z2.max, z2.step) == pytest.approx((-24.4, -18.4, 0.01))
+    assert lower.description == "lower_torso [deg]" and z2.description == "Z2 [in]"
+    editor.set_coordinate("lower_torso", 140.0)
+    editor.range.value = "wide"
+    assert (lower.min, lower.value, lower.max) == pytest.approx((50.0, 140.0, 230.0))
+    assert editor.deck.initial.angles[3] == 140.0
+
+
+def test_set_coordinate_moves_its_slider(deck):
+    """set_coordinate("lower_torso", 148) left the slider at 149.5 while the deck used 148."""
+    editor = PostureEditor(deck)
+    editor.set_coordinate("lower_torso", 148.0)
+    assert editor.sliders["lower_torso"].value == 148.0
+    assert editor.deck.initial.angles[3] == 148.0
+    editor.set_coordinate("Z2", -30.0)                 # beyond the slider's range: it widens
+    assert editor.sliders["Z2"].value == -30.0 and editor.sliders["Z2"].min <= -30.0
+
+
+def test_a_drag_never_queues_more_updates_than_the_kernel_can_make(deck):
+    """While values come faster than an update takes, the editor keeps the latest and applies it once
+    the last update's time has passed; the drag's final value always lands."""
+    import asyncio
+
+    editor = PostureEditor(deck)
+    updates = []
+    original = editor.update
+    editor.update = lambda: updates.append(editor.deck.initial.angles[3]) or original()
+
+    async def drag():
+        editor.last_update_seconds = 0.2            # as if each update took 200 ms
+        editor._last_done = time.perf_counter()
+        for value in (149.0, 148.5, 148.0, 147.5):   # a drag, faster than that
+            editor.sliders["lower_torso"].value = value
+        assert updates == []                          # none applied yet: one pending
+        await asyncio.sleep(0.3)
+
+    asyncio.run(drag())
+    assert updates == [147.5]
+    assert editor.deck.initial.angles[3] == 147.5
+    editor.sliders["lower_torso"].value = 147.0       # no event loop (a script, a test): at once
+    assert updates == [147.5, 147.0]
+
+
+def test_residuals_are_coloured_against_their_goal():
+    from mvma2d.widgets.posture import COLOURS, goal_colour
+
+    assert goal_colour(0.05, "g") == COLOURS[0]
+    assert goal_colour(-0.5, "g") == COLOURS[1]
+    assert goal_colour(1.71, "g") == COLOURS[2]
+    assert goal_colour(0.275, "ratio") == COLOURS[1]      # Example 1's +27.5 % of its weight
+    assert goal_colour(500.0, "in-lb") == ""

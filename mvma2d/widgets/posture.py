@@ -2,9 +2,11 @@
 
 from __future__ import annotations
 
+import asyncio
 import time
 
 import ipywidgets as w
+import numpy as np
 
 from mvma2d.deck import units
 from mvma2d.deck.model import Deck
@@ -20,6 +22,19 @@ from mvma2d.positioning.equilibrium import (
     solve_equilibrium,
 )
 from mvma2d.widgets._base import Editor
+
+#: slider half-ranges around the loaded value: (angles [deg], lengths [in], lengths [cm]) by the range
+#: control's choice; steps of a tenth of a degree and a hundredth of an inch (0.025 cm)
+RANGES = {"fine": (30.0, 3.0, 7.5), "wide": (90.0, 9.0, 22.5), "full": (180.0, 30.0, 75.0)}
+ANGLE_STEP, INCH_STEP, CM_STEP = 0.1, 0.01, 0.025
+#: the residual table's colours against the goal of slide 7-8, "nearness to zero" (the tutorial gives
+#: no numbers; these are DEFINED): |value| up to the first is green, up to the second amber, beyond red.
+#: Example 1's own start (upper torso 0.89 g, hip 1.71 g, upward force +27 % of the weight, which
+#: the tutorial calls "not great enough to significantly affect the simulation results") is amber-red.
+GOALS = {"g": (0.1, 1.0), "rad/s^2": (10.0, 100.0), "ratio": (0.05, 0.30)}
+COLOURS = ("#1b5e20", "#e65100", "#b00020")
+#: acceleration arrows: one g is this fraction of the frame's width
+ACCELERATION_SCALE = 0.03
 
 
 class PostureEditor(Editor):
@@ -42,19 +57,25 @@ class PostureEditor(Editor):
         super().__init__(deck)
         self.evaluate = TimeZero(self.deck)
         self._quiet = False
-        english = self.deck.controls.units == units.ENGLISH
-        span = 10.0 if english else 25.0
+        self.english = self.deck.controls.units == units.ENGLISH
+        self.length_unit = units.label("length", self.deck.controls.units)
         self.sliders = {}
         for name in COORDINATES:
-            value = get_coordinate(self.deck, name)
-            if name in LINKS:
-                slider = w.FloatSlider(value=value, min=-180.0, max=180.0, step=0.5, description=name)
-            else:
-                slider = w.FloatSlider(value=value, min=value - span, max=value + span, step=0.02,
-                                       description=name)
-            slider.continuous_update = False
+            unit = "deg" if name in LINKS else self.length_unit
+            slider = w.FloatSlider(value=get_coordinate(self.deck, name), description=f"{name} [{unit}]",
+                                   continuous_update=True, readout_format=".2f",
+                                   style={"description_width": "10em"}, layout=w.Layout(width="26em"))
             slider.observe(lambda change, n=name: self._on_slider(n, change), names="value")
             self.sliders[name] = slider
+        options = [(f"\u00b1{a:g} deg, \u00b1{(i if self.english else cm):g} {self.length_unit}", key)
+                   for key, (a, i, cm) in RANGES.items()]
+        self.range = w.ToggleButtons(options=options, value="fine", description="range",
+                                     style={"button_width": "11em"})
+        self.range.observe(lambda change: self.set_range(change["new"]), names="value")
+        self.set_range("fine")
+        self._pending: dict = {}
+        self._flush_scheduled = False
+        self._last_done = 0.0
         self.free = w.SelectMultiple(options=COORDINATES, value=DEFAULT_FREE, description="free", rows=8)
         self.solve_button = w.Button(description="solve equilibrium", button_style="primary")
         self.solve_button.on_click(lambda _: self.solve())
@@ -62,18 +83,69 @@ class PostureEditor(Editor):
         self.residuals = None
         self.last_update_seconds = 0.0
         self.update()
-        controls = w.VBox(list(self.sliders.values()))
+        controls = w.VBox([self.range, *self.sliders.values()])
         actions = w.VBox([self.free, self.solve_button, self.path, self.overwrite, self.save_button])
         self.widget = w.VBox([w.HBox([controls, w.VBox([self.image, self.table])]), actions, self.status])
 
+    def set_range(self, choice: str) -> None:
+        """Centre every slider on its coordinate's value with the half-range of ``choice`` (a key of
+        :data:`RANGES`) and its fine step."""
+        angle, inches, cm = RANGES[choice]
+        span = inches if self.english else cm
+        self._quiet = True
+        try:
+            for name, slider in self.sliders.items():
+                value = get_coordinate(self.deck, name)
+                half, step = (angle, ANGLE_STEP) if name in LINKS else (span, INCH_STEP if self.english else CM_STEP)
+                # widen first: a slider clamps its value to its current range
+                slider.min, slider.max = min(slider.min, value - half), max(slider.max, value + half)
+                slider.min, slider.max = value - half, value + half
+                slider.step = step
+                slider.value = value
+        finally:
+            self._quiet = False
+
     def _on_slider(self, name, change):
-        if not self._quiet:
-            self.set_coordinate(name, change["new"])
+        """A slider moved: apply it at once, or, while updates come faster than one takes, keep the
+        latest value and apply it when the last update's time has passed (the drag never queues
+        more redraws than the kernel can make)."""
+        if self._quiet:
+            return
+        self._pending[name] = change["new"]
+        wait = self.last_update_seconds - (time.perf_counter() - self._last_done)
+        try:
+            loop = asyncio.get_running_loop()
+        except RuntimeError:
+            loop = None
+        if wait <= 0 or loop is None:
+            self._flush()
+        elif not self._flush_scheduled:
+            self._flush_scheduled = True
+            loop.call_later(wait, self._flush)
+
+    def _flush(self) -> None:
+        self._flush_scheduled = False
+        pending, self._pending = self._pending, {}
+        if pending:
+            for name, value in pending.items():
+                set_coordinate(self.deck, name, value)
+            self.update()
 
     def set_coordinate(self, name: str, value: float):
-        """Move one coordinate (deck units), recompute the residuals and redraw; returns them."""
-        set_coordinate(self.deck, name, value)
+        """Move one coordinate (deck units), recompute the residuals and redraw; the slider follows
+        (its range widens if it must). Returns the residuals."""
+        set_coordinate(self.deck, name, float(value))
+        self._show_value(name, float(value))
         return self.update()
+
+    def _show_value(self, name: str, value: float) -> None:
+        slider = self.sliders[name]
+        self._quiet = True
+        try:
+            slider.min, slider.max = min(slider.min, value), max(slider.max, value)
+            slider.value = value
+        finally:
+            self._quiet = False
 
     def update(self):
         """Residuals of the editor's deck, then the figure and the table; returns the residuals."""
@@ -82,7 +154,8 @@ class PostureEditor(Editor):
         self.residuals = self.evaluate(values)
         self.redraw()
         self.table.value = self._table_html()
-        self.last_update_seconds = time.perf_counter() - start
+        self._last_done = time.perf_counter()
+        self.last_update_seconds = self._last_done - start
         self.say(self.residuals.summary())
         return self.residuals
 
@@ -98,13 +171,27 @@ class PostureEditor(Editor):
         width = limits[0][1] - limits[0][0]
         scale = 0.15 * width / self.residuals.weight if self.residuals.weight > 0 else 0.0
         draw_posture(ax, geo, arrows=arrows, force_scale=scale, label=self.length_label,
-                     title="time zero: applied forces in red", limits=limits)
+                     title="time zero: applied forces in red, accelerations in blue", limits=limits)
+        # each mass's simulated time-zero acceleration: what equilibrium must bring to zero
+        per_g = ACCELERATION_SCALE * width
+        a = self.residuals.point_accelerations
+        moving = (self.residuals.point_masses > 0) & np.any(a != 0.0, axis=1)
+        if moving.any():   # one artist for all the arrows: fifteen annotations cost 20 ms a redraw
+            ax.quiver(geo.points[moving, 0], geo.points[moving, 1], per_g * a[moving, 0], per_g * a[moving, 1],
+                      angles="xy", scale_units="xy", scale=1.0, color="tab:blue", width=0.004)
+        ax.text(0.02, 0.02, f"1 g = {per_g:.2g} {self.length_label}", transform=ax.transAxes, fontsize=8,
+                color="tab:blue")
 
     def _table_html(self) -> str:
         t = self.residuals.table()
-        rows = "".join(f"<tr><td>{m}</td><td style='text-align:right'>{v:.4g}</td><td>{u}</td></tr>"
-                       for m, v, u in t.itertuples(index=False))
-        return f"<table style='font-size:small'>{rows}</table>"
+        rows = []
+        for measure, value, unit in t.itertuples(index=False):
+            shown = value - 1.0 if unit == "ratio" else value    # a ratio's goal is 1
+            colour = goal_colour(shown, unit)
+            style = f"color:{colour}" if colour else ""
+            rows.append(f"<tr><td>{measure}</td><td style='text-align:right;{style}'>{float(value):.4g}</td>"
+                        f"<td>{unit}</td></tr>")
+        return f"<table style='font-size:small'>{''.join(rows)}</table>"
 
     def solve(self, free=None, *, settle_time: float = 0.3):
         """Run :func:`solve_equilibrium` on the chosen coordinates (default: the ``free`` box) and take
@@ -117,14 +204,18 @@ class PostureEditor(Editor):
             return None
         self.deck = found.deck
         self.evaluate = TimeZero(self.deck)
-        self._quiet = True
-        try:
-            for name, slider in self.sliders.items():
-                value = get_coordinate(self.deck, name)
-                slider.min, slider.max = min(slider.min, value), max(slider.max, value)
-                slider.value = value
-        finally:
-            self._quiet = False
+        for name in self.sliders:
+            self._show_value(name, get_coordinate(self.deck, name))
         self.update()
         self.say("solved: before " + found.before.summary() + "<br>after " + found.after.summary())
         return found
+
+
+def goal_colour(value: float, unit: str) -> str:
+    """The colour of a residual's distance from its goal of zero (:data:`GOALS`); '' for a unit
+    without a goal (forces and torques: the force balance is judged by its ratio)."""
+    if unit not in GOALS:
+        return ""
+    green, amber = GOALS[unit]
+    size = abs(float(value))
+    return COLOURS[0] if size <= green else COLOURS[1] if size <= amber else COLOURS[2]
