@@ -271,3 +271,52 @@ def test_residuals_are_coloured_against_their_goal():
     assert goal_colour(1.71, "g") == COLOURS[2]
     assert goal_colour(0.275, "ratio") == COLOURS[1]      # Example 1's +27.5 % of its weight
     assert goal_colour(500.0, "in-lb") == ""
+
+
+def test_a_background_solve_keeps_the_interface_and_shows_its_progress(deck):
+    editor = PostureEditor(deck)
+    thread = editor.solve(background=True)
+    thread.join(timeout=120)
+    assert not thread.is_alive()
+    assert "evaluations, cost" in editor.progress.value
+    assert "solved" in editor.status.value
+    assert editor.before is not None                   # the start posture, drawn dashed
+    for name, slider in editor.sliders.items():
+        assert slider.value == pytest.approx(get_coordinate(editor.deck, name)) and not slider.disabled
+    assert editor.cancel_button.disabled and not editor.solve_button.disabled
+    editor.set_coordinate("Z2", editor.deck.initial.z2 - 0.1)
+    assert editor.before is None                       # a change of hand ends the comparison
+
+
+def test_a_cancelled_solve_leaves_the_posture_as_it_was(deck):
+    editor = PostureEditor(deck)
+    before = copy.deepcopy(editor.deck.initial)
+    original = editor._report
+    editor._report = lambda n, cost: (editor.cancel(), original(n, cost))[1]   # cancel pressed at once
+    assert editor.solve(settle_time=0.0) is None
+    assert "cancelled after 1 evaluations" in editor.status.value
+    assert editor.deck.initial == before and editor.before is None
+
+
+def test_solve_equilibrium_stops_when_its_progress_asks():
+    from mvma2d.positioning import SolveCancelled, solve_equilibrium
+
+    deck = mvma2d.load_deck(DECKS / "tutorial_example_1.dat")
+    seen = []
+    with pytest.raises(SolveCancelled) as stopped:
+        solve_equilibrium(deck, progress=lambda n, cost: seen.append((n, cost)) or n >= 3)
+    assert stopped.value.evaluations == 3 and [n for n, _ in seen] == [1, 2, 3]
+    assert all(cost > 0 for _, cost in seen)
+
+
+def test_the_front_ends_snapped_echo_of_a_solved_posture_changes_nothing(deck):
+    """Found in Voila: the browser snaps a solved value (off the 0.1 deg grid) to the slider's step
+    and sends it back; that echo must neither move the posture nor end the before/after view."""
+    editor = PostureEditor(deck)
+    editor.solve(settle_time=0.0)
+    solved = copy.deepcopy(editor.deck.initial)
+    slider = editor.sliders["lower_torso"]
+    slider.value = round(slider.value / slider.step) * slider.step     # what the front end sends back
+    assert editor.deck.initial == solved and editor.before is not None
+    slider.value = slider.value + slider.step                           # one step of a real drag
+    assert editor.deck.initial.angles[3] == pytest.approx(slider.value) and editor.before is None

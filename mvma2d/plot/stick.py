@@ -31,6 +31,15 @@ _LINKS = [(cl.CM_HEAD, cl.J_UPPER_NECK), (cl.J_UPPER_NECK, cl.J_LOWER_NECK), (cl
 _DISTAL = [(cl.J_KNEE, cl.CM_LOWER_LEG), (cl.J_ELBOW, cl.CM_LOWER_ARM)]
 
 
+def draw_links(ax, geo: Geometry, *, color="k", lw: float = 1.5, **style) -> None:
+    """The linkage's links alone, as lines (a posture's skeleton; lighter, the one it came from)."""
+    rel = geo.points
+    for a, b in _LINKS:
+        ax.plot(*rel[[a, b]].T, color=color, lw=lw, **style)
+    for a, b in _DISTAL:
+        ax.plot(*np.array([rel[a], 2 * rel[b] - rel[a]]).T, color=color, lw=lw, **style)
+
+
 def draw_posture(ax, geo: Geometry, *, arrows=(), force_scale: float = 0.0, label: str = "in",
                  title: str | None = None, limits=None):
     """Draw one posture: links, centres of mass, ellipses, interior segments, belts and force arrows.
@@ -48,10 +57,7 @@ def draw_posture(ax, geo: Geometry, *, arrows=(), force_scale: float = 0.0, labe
         Fixed axis limits (animations keep one frame); None fits the drawing.
     """
     rel = geo.points
-    for a, b in _LINKS:
-        ax.plot(*rel[[a, b]].T, "k-", lw=1.5)
-    for a, b in _DISTAL:
-        ax.plot(*np.array([rel[a], 2 * rel[b] - rel[a]]).T, "k-", lw=1.5)
+    draw_links(ax, geo)
     ax.plot(*rel[:L.NB].T, "ko", ms=3)
     for centre, along, across, angle in geo.ellipses:
         # z down: a counterclockwise angle as drawn is a negative angle of matplotlib's (x, z) axes

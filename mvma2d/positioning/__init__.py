@@ -6,6 +6,7 @@ from mvma2d.positioning.equilibrium import (
     DEFAULT_FREE,
     Equilibrium,
     Residuals,
+    SolveCancelled,
     TimeZero,
     get_coordinate,
     residuals,
@@ -30,7 +31,7 @@ from mvma2d.positioning.seating import (
 
 __all__ = [
     "COORDINATES", "DEFAULT_FREE", "Equilibrium", "Residuals", "TimeZero", "get_coordinate", "residuals",
-    "set_coordinate", "settle", "solve_equilibrium",
+    "set_coordinate", "settle", "solve_equilibrium", "SolveCancelled",
     "BalanceWeights", "InteriorLine", "SeriesDeflection", "ellipse_deflection",
     "hip_position_for_deflection", "interior_line", "leg_angles_for_deflection", "normal_share",
     "series_deflection", "torso_angles_tangent_to_seat_back", "upper_torso_position",

@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import copy
 import math
+from collections.abc import Callable
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -348,10 +349,19 @@ class Equilibrium:
         return pd.DataFrame({"measure": a["measure"], "before": a["value"], "after": b["value"], "unit": a["unit"]})
 
 
+class SolveCancelled(Exception):
+    """:func:`solve_equilibrium` stopped because its ``progress`` callback asked it to."""
+
+    def __init__(self, evaluations: int):
+        super().__init__(f"cancelled after {evaluations} evaluations")
+        self.evaluations = evaluations
+
+
 def solve_equilibrium(deck: Deck, free=DEFAULT_FREE, *, vehicle: str = "still",
                       follow_natural_angles: bool = False, max_angle_change: float = 20.0,
                       max_length_change: float | None = None, max_evaluations: int = 2000,
-                      settle_time: float = 0.0, card_precision: bool = True) -> Equilibrium:
+                      settle_time: float = 0.0, card_precision: bool = True,
+                      progress: Callable[[int, float], bool | None] | None = None) -> Equilibrium:
     """The nearest posture, moving only ``free`` coordinates, that minimises the time-zero accelerations.
 
     Minimises, with ``scipy.optimize.least_squares``, the sum of squares of
@@ -388,11 +398,19 @@ def solve_equilibrium(deck: Deck, free=DEFAULT_FREE, *, vehicle: str = "still",
         Round the solved coordinates (and natural angles) to what an 8-column
         card field holds, so that the deck saves as cards exactly; the
         ``after`` residuals are those of the rounded posture.
+    progress : callable, optional
+        ``progress(evaluations, cost)`` after each residual evaluation of the search (cost: half
+        the sum of squares); returning True stops it with :class:`SolveCancelled`.
 
     Returns
     -------
     Equilibrium
         The new deck, the residuals before and after, the changes.
+
+    Raises
+    ------
+    SolveCancelled
+        When ``progress`` asked to stop; the deck is not changed.
     """
     free = tuple(free)
     for name in free:
@@ -423,9 +441,15 @@ def solve_equilibrium(deck: Deck, free=DEFAULT_FREE, *, vehicle: str = "still",
         return np.concatenate([ang, r.upper_torso_acceleration, r.hip_acceleration,
                                (share * r.point_accelerations).ravel(), [balance], 1e-3 * u])
 
+    count = [0]
+
     def fun(u):
         x = start + u * scale
-        return vector(evaluate(dict(zip(free, x))), u)
+        out = vector(evaluate(dict(zip(free, x))), u)
+        count[0] += 1
+        if progress is not None and progress(count[0], 0.5 * float(out @ out)):
+            raise SolveCancelled(count[0])
+        return out
 
     u0 = np.clip((origin - start) / scale, -bound, bound)
     solution = least_squares(fun, u0, bounds=(-bound, bound), diff_step=1e-3, max_nfev=max_evaluations)

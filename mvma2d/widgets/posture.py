@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import asyncio
+import threading
 import time
 
 import ipywidgets as w
@@ -11,11 +12,12 @@ import numpy as np
 from mvma2d.deck import units
 from mvma2d.deck.model import Deck
 from mvma2d.plot.printer_plot import geometry
-from mvma2d.plot.stick import draw_posture, force_arrows, frame_limits
+from mvma2d.plot.stick import draw_links, draw_posture, force_arrows, frame_limits
 from mvma2d.positioning.equilibrium import (
     COORDINATES,
     DEFAULT_FREE,
     LINKS,
+    SolveCancelled,
     TimeZero,
     get_coordinate,
     set_coordinate,
@@ -78,13 +80,20 @@ class PostureEditor(Editor):
         self._last_done = 0.0
         self.free = w.SelectMultiple(options=COORDINATES, value=DEFAULT_FREE, description="free", rows=8)
         self.solve_button = w.Button(description="solve equilibrium", button_style="primary")
-        self.solve_button.on_click(lambda _: self.solve())
+        self.solve_button.on_click(lambda _: self.solve(background=True))
+        self.cancel_button = w.Button(description="cancel", disabled=True)
+        self.cancel_button.on_click(lambda _: self.cancel())
+        self.progress = w.HTML()
+        self._cancel = threading.Event()
+        self._thread: threading.Thread | None = None
+        self.before = None    # the posture a solve started from, drawn in grey until the next change
         self.table = w.HTML()
         self.residuals = None
         self.last_update_seconds = 0.0
         self.update()
         controls = w.VBox([self.range, *self.sliders.values()])
-        actions = w.VBox([self.free, self.solve_button, self.path, self.overwrite, self.save_button])
+        actions = w.VBox([self.free, w.HBox([self.solve_button, self.cancel_button, self.progress]), self.path,
+                          self.overwrite, self.save_button])
         self.widget = w.VBox([w.HBox([controls, w.VBox([self.image, self.table])]), actions, self.status])
 
     def set_range(self, choice: str) -> None:
@@ -111,6 +120,11 @@ class PostureEditor(Editor):
         more redraws than the kernel can make)."""
         if self._quiet:
             return
+        step = self.sliders[name].step or 0.0
+        if name not in self._pending and abs(change["new"] - get_coordinate(self.deck, name)) <= 0.5 * step + 1e-12:
+            # the front end's echo of a value set here, snapped to the slider's step (a solved
+            # posture is not on the step's grid): nothing moved, and the posture keeps its digits
+            return
         self._pending[name] = change["new"]
         wait = self.last_update_seconds - (time.perf_counter() - self._last_done)
         try:
@@ -127,6 +141,7 @@ class PostureEditor(Editor):
         self._flush_scheduled = False
         pending, self._pending = self._pending, {}
         if pending:
+            self.before = None
             for name, value in pending.items():
                 set_coordinate(self.deck, name, value)
             self.update()
@@ -136,6 +151,7 @@ class PostureEditor(Editor):
         (its range widens if it must). Returns the residuals."""
         set_coordinate(self.deck, name, float(value))
         self._show_value(name, float(value))
+        self.before = None
         return self.update()
 
     def _show_value(self, name: str, value: float) -> None:
@@ -160,18 +176,19 @@ class PostureEditor(Editor):
         return self.residuals
 
     def draw(self, ax) -> None:
-        model, run = self.evaluate.last_model, self.evaluate.last_run
+        run = self.evaluate.last_run
         metres = units.to_si("length", self.deck.controls.output_units or self.deck.controls.units)
-        newtons = self.evaluate.force_unit
-        vehicle = run.vehicle_half[0]
-        first = run.histories(0)
-        geo = geometry(model, first["q"][0], vehicle, model.time.start, metres)
-        arrows = force_arrows(first["applied"][0], vehicle, metres, newtons)
+        geo = self._geometry()
+        arrows = force_arrows(run.histories(0)["applied"][0], run.vehicle_half[0], metres, self.evaluate.force_unit)
         limits = frame_limits(geo.outline_points())
         width = limits[0][1] - limits[0][0]
         scale = 0.15 * width / self.residuals.weight if self.residuals.weight > 0 else 0.0
+        if self.before is not None:
+            draw_links(ax, self.before, color="tab:orange", lw=1.2, ls="--")
+            ax.text(0.98, 0.02, "before the solve", transform=ax.transAxes, ha="right", fontsize=8,
+                    color="tab:orange")
         draw_posture(ax, geo, arrows=arrows, force_scale=scale, label=self.length_label,
-                     title="time zero: applied forces in red, accelerations in blue", limits=limits)
+                     title="time zero: forces in red, accelerations in blue", limits=limits)
         # each mass's simulated time-zero acceleration: what equilibrium must bring to zero
         per_g = ACCELERATION_SCALE * width
         a = self.residuals.point_accelerations
@@ -193,23 +210,67 @@ class PostureEditor(Editor):
                         f"<td>{unit}</td></tr>")
         return f"<table style='font-size:small'>{''.join(rows)}</table>"
 
-    def solve(self, free=None, *, settle_time: float = 0.3):
+    def solve(self, free=None, *, settle_time: float = 0.3, background: bool = False):
         """Run :func:`solve_equilibrium` on the chosen coordinates (default: the ``free`` box) and take
-        its posture; the sliders follow. Returns the :class:`Equilibrium`."""
+        its posture; the sliders follow and the posture it started from is drawn dashed.
+
+        With ``background`` (the button's way) the solve runs in a thread, so the interface keeps
+        answering: the progress line counts evaluations and the cost, ``cancel`` stops it; the
+        thread is returned (``join`` it to wait). Otherwise returns the :class:`Equilibrium`, or None
+        when it could not solve or was cancelled (the status says why)."""
         free = tuple(self.free.value if free is None else free)
+        if self._thread is not None and self._thread.is_alive():
+            self.say("a solve is already running", error=True)
+            return None
+        self._cancel.clear()
+        if not background:
+            return self._solve(free, settle_time)
+        self._thread = threading.Thread(target=self._solve, args=(free, settle_time), daemon=True)
+        self._thread.start()
+        return self._thread
+
+    def cancel(self) -> None:
+        """Stop a running solve at its next evaluation; the posture stays as it was."""
+        self._cancel.set()
+
+    def _report(self, evaluations: int, cost: float) -> bool:
+        self.progress.value = f"{evaluations} evaluations, cost {cost:.3g}"
+        return self._cancel.is_set()
+
+    def _solve(self, free, settle_time):
+        # the sliders wait too: a drag during the solve would be overwritten by its posture
+        for control in (self.solve_button, *self.sliders.values(), self.range):
+            control.disabled = True
+        self.cancel_button.disabled = False
+        self.progress.value = "settling" if settle_time > 0 else "solving"
+        start = self.deck
         try:
-            found = solve_equilibrium(self.deck, free, settle_time=settle_time)
+            found = solve_equilibrium(start, free, settle_time=settle_time, progress=self._report)
+        except SolveCancelled as exc:
+            self.say(f"solve {exc}; the posture is as it was")
+            return None
         except (KeyError, ValueError) as exc:
             self.say(f"cannot solve: {exc}", error=True)
             return None
+        finally:
+            for control in (self.solve_button, *self.sliders.values(), self.range):
+                control.disabled = False
+            self.cancel_button.disabled = True
+        before_geometry = self._geometry()
         self.deck = found.deck
         self.evaluate = TimeZero(self.deck)
         for name in self.sliders:
             self._show_value(name, get_coordinate(self.deck, name))
+        self.before = before_geometry
         self.update()
         self.say("solved: before " + found.before.summary() + "<br>after " + found.after.summary())
         return found
 
+    def _geometry(self):
+        """The posture now, as the figure draws it."""
+        model, run = self.evaluate.last_model, self.evaluate.last_run
+        metres = units.to_si("length", self.deck.controls.output_units or self.deck.controls.units)
+        return geometry(model, run.histories(0)["q"][0], run.vehicle_half[0], model.time.start, metres)
 
 def goal_colour(value: float, unit: str) -> str:
     """The colour of a residual's distance from its goal of zero (:data:`GOALS`); '' for a unit
