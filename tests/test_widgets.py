@@ -320,3 +320,49 @@ def test_the_front_ends_snapped_echo_of_a_solved_posture_changes_nothing(deck):
     assert editor.deck.initial == solved and editor.before is not None
     slider.value = slider.value + slider.step                           # one step of a real drag
     assert editor.deck.initial.angles[3] == pytest.approx(slider.value) and editor.before is None
+
+
+def test_a_dragged_endpoint_is_a_plain_float_in_the_text_and_the_status(deck):
+    """Issue 17: through ipympl the deck changed but the text area kept the old endpoints, so apply
+    text undid the drag; numpy floats reached the deck; the status was a dataclass repr."""
+    import numpy as np
+
+    editor = RegionEditor(deck)
+    editor.select("KNEE BAR")
+    pick = editor.press(36.62, -20.38)
+    assert pick == ("KNEE BAR", 0, "A")
+    editor.drag(np.float64(37.5), np.float64(-21.0))       # what a canvas event carries
+    editor.release()
+    p = editor.deck.regions["KNEE BAR"].segments[0].motion[0]
+    assert (p.xa, p.za) == (37.5, -21.0) and type(p.xa) is float and type(p.za) is float
+    assert '"KNEE BAR" 37.5 -21 ' in editor.text.value
+    assert editor.apply_text(editor.text.value)              # applying the text keeps the drag
+    assert (p.xa, p.za) == (37.5, -21.0)
+    assert "KNEE BAR segment 0 'KNEE BAR': A (37.5, -21) in" in editor.status.value
+    assert "np.float64" not in editor.status.value and "Segment(" not in editor.status.value
+
+
+def test_an_editor_draws_into_the_canvas_it_is_given(deck):
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
+
+    editor = RegionEditor(deck)
+    image = editor.image.value
+    canvas = FigureCanvasAgg(Figure())
+    drawn = []
+    canvas.draw_idle = lambda: drawn.append(True)
+    editor.connect(canvas)
+    assert editor.figure is canvas.figure and editor.ax.lines and drawn
+    editor.select("KNEE BAR")
+    editor.set_endpoint("A", 37.0, -20.0)
+    assert len(drawn) >= 2 and editor.image.value == image      # the canvas follows, not the PNG
+
+
+def test_form_labels_carry_their_units_and_fit(deck):
+    regions, ellipses = RegionEditor(deck), EllipseEditor(deck)
+    assert regions.numbers["penetration_limit"].description == "penetration limit [in]"
+    assert regions.ends["xa"].description == "xa [in]"
+    assert ellipses.numbers["semi_axis_along"].description == "semi axis along [in]"
+    assert regions.numbers["penetration_limit"].style.description_width == "11em"
+    ellipses.select("HIP")
+    assert ellipses.describe().startswith("HIP on the lower torso: centre (-0.12, 0) in")

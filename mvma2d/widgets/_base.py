@@ -16,6 +16,9 @@ from mvma2d.deck.model import Deck
 from mvma2d.deck.validate import validate
 from mvma2d.errors import DeckError
 
+#: a form label wide enough for the longest ("penetration limit [in]", "semi axis across")
+LABEL = {"description_width": "11em"}
+
 
 class Editor:
     """Base of the editors: ``deck`` is the editor's own copy; every change goes to it.
@@ -37,8 +40,10 @@ class Editor:
         self.save_button = w.Button(description="save deck")
         self.save_button.on_click(lambda _: self.save(self.path.value, overwrite=self.overwrite.value))
         self.redraw_seconds = 0.0
+        self.canvas = None
         system = self.deck.controls.output_units or self.deck.controls.units
-        self.length_label = units.label("length", system)
+        self.length_label = units.label("length", system)                               # the figure's
+        self.input_length_label = units.label("length", self.deck.controls.units)      # the deck's
 
     def say(self, text: str, *, error: bool = False) -> None:
         colour = "#b00020" if error else "#1b5e20"
@@ -47,6 +52,15 @@ class Editor:
     def errors(self) -> list[str]:
         """The deck's validation errors now, as text (empty when it can run)."""
         return [str(i) for i in validate(self.deck) if i.severity == "error"]
+
+    def use_canvas(self, canvas) -> None:
+        """Draw into ``canvas``'s figure from now on (an interactive canvas, e.g. ipympl's), so that
+        what the mouse changes is what the canvas shows; the PNG image is no longer updated."""
+        self.canvas = canvas
+        self.figure = canvas.figure
+        self.figure.clear()
+        self.ax = self.figure.add_subplot()
+        self.redraw()
 
     def redraw(self) -> None:
         """Draw the deck into the figure and show it; a deck that cannot be drawn says why."""
@@ -59,9 +73,12 @@ class Editor:
         except (DeckError, ValueError, KeyError, IndexError) as exc:
             self.say(f"cannot draw this deck: {exc}", error=True)
             return
-        buffer = io.BytesIO()
-        self.figure.savefig(buffer, format="png", dpi=80)
-        self.image.value = buffer.getvalue()
+        if self.canvas is not None:
+            self.canvas.draw_idle()
+        else:
+            buffer = io.BytesIO()
+            self.figure.savefig(buffer, format="png", dpi=80)
+            self.image.value = buffer.getvalue()
         self.redraw_seconds = time.perf_counter() - start
 
     def changed(self) -> None:

@@ -9,7 +9,7 @@ import ipywidgets as w
 from matplotlib.patches import Ellipse as EllipsePatch
 
 from mvma2d.deck.model import BODY_NAMES, Deck, Ellipse
-from mvma2d.widgets._base import Editor
+from mvma2d.widgets._base import LABEL, Editor
 
 #: the numeric fields an ellipse editor shows, with their card 220 meaning
 NUMBERS = ("x", "z", "semi_axis_along", "semi_axis_across")
@@ -28,13 +28,14 @@ class EllipseEditor(Editor):
     def __init__(self, deck: Deck):
         super().__init__(deck)
         self._quiet = False
-        self.names = w.Dropdown(description="ellipse")
+        self.names = w.Dropdown(description="ellipse", style=LABEL)
         self.link = w.Dropdown(options=[(b.replace("_", " "), k + 1) for k, b in enumerate(BODY_NAMES)],
-                               description="link")
-        self.numbers = {f: w.FloatText(description=f.replace("_", " ")) for f in NUMBERS}
-        self.material = w.Dropdown(description="material")
-        self.friction_class = w.BoundedIntText(min=1, max=5, description="friction class")
-        self.new_name = w.Text(description="new name")
+                               description="link", style=LABEL)
+        self.numbers = {f: w.FloatText(description=f.replace("_", " ") + f" [{self.input_length_label}]",
+                                       style=LABEL) for f in NUMBERS}
+        self.material = w.Dropdown(description="material", style=LABEL)
+        self.friction_class = w.BoundedIntText(min=1, max=5, description="friction class", style=LABEL)
+        self.new_name = w.Text(description="new name", style=LABEL)
         self.add_button = w.Button(description="add ellipse")
         self.remove_button = w.Button(description="remove ellipse", button_style="danger")
         self.add_button.on_click(lambda _: self.add(self.new_name.value, link=self.link.value))
@@ -125,7 +126,10 @@ class EllipseEditor(Editor):
         return dropped
 
     def describe(self) -> str:
-        return f"{self.selected}: {self.deck.ellipses[self.selected]}"
+        e, unit = self.deck.ellipses[self.selected], self.input_length_label
+        return (f"{self.selected} on the {BODY_NAMES[e.link - 1].replace('_', ' ')}: centre ({e.x:g}, {e.z:g}) {unit}, "
+                f"semi axes {e.semi_axis_along:g} along and {e.semi_axis_across:g} across {unit}, "
+                f"material {e.material or '(rigid)'}, friction class {e.friction_class}")
 
     def _select_first(self) -> None:
         if self.deck.ellipses:

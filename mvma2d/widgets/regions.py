@@ -7,7 +7,7 @@ import numpy as np
 
 from mvma2d.core import layout as L
 from mvma2d.deck.model import Deck
-from mvma2d.widgets._base import Editor
+from mvma2d.widgets._base import LABEL, Editor
 
 #: per-segment numbers the editor shows
 SEGMENT_NUMBERS = ("edge_constant", "penetration_limit")
@@ -31,13 +31,15 @@ class RegionEditor(Editor):
     def __init__(self, deck: Deck):
         super().__init__(deck, size=(6.5, 4.5))
         self._quiet = False
-        self.region = w.Dropdown(description="region", options=list(self.deck.regions))
-        self.segment = w.Dropdown(description="segment")
-        self.ends = {f: w.FloatText(description=f) for f in ENDPOINTS}
-        self.numbers = {f: w.FloatText(description=f.replace("_", " ")) for f in SEGMENT_NUMBERS}
-        self.direction = w.Dropdown(options=[("+1", 1), ("-1", -1)], description="direction")
-        self.material = w.Dropdown(description="material")
-        self.friction_class = w.BoundedIntText(min=1, max=10, description="friction class")
+        self.region = w.Dropdown(description="region", options=list(self.deck.regions), style=LABEL)
+        self.segment = w.Dropdown(description="segment", style=LABEL)
+        length = self.input_length_label
+        self.ends = {f: w.FloatText(description=f"{f} [{length}]", style=LABEL) for f in ENDPOINTS}
+        self.numbers = {"edge_constant": w.FloatText(description="edge constant", style=LABEL),
+                        "penetration_limit": w.FloatText(description=f"penetration limit [{length}]", style=LABEL)}
+        self.direction = w.Dropdown(options=[("+1", 1), ("-1", -1)], description="direction factor", style=LABEL)
+        self.material = w.Dropdown(description="material", style=LABEL)
+        self.friction_class = w.BoundedIntText(min=1, max=10, description="friction class", style=LABEL)
         self.region.observe(lambda c: self._quiet or self.select(c["new"]), names="value")
         self.segment.observe(lambda c: self._quiet or self.select(self.region.value, c["new"]), names="value")
         for f, box in self.ends.items():
@@ -159,7 +161,8 @@ class RegionEditor(Editor):
         """``edge_constant``, ``penetration_limit``, ``direction_factor`` or ``name`` of the selected segment."""
         if field not in SEGMENT_NUMBERS + ("direction_factor", "name"):
             raise KeyError(f"segments have no editable field {field!r}")
-        setattr(self._segment(), field, int(value) if field == "direction_factor" else value)
+        setattr(self._segment(), field, int(value) if field == "direction_factor" else
+                value if field == "name" else float(value))
         self.changed()
 
     def set_region_field(self, field: str, value) -> None:
@@ -176,6 +179,7 @@ class RegionEditor(Editor):
         (vehicle or inertial frame as the region says); later positions move with it."""
         if end not in ("A", "B"):
             raise ValueError(f"end must be 'A' or 'B', not {end!r}")
+        x, z = float(x), float(z)    # a mouse event's numpy floats must not end up in the deck
         s = self._segment()
         self._move(s, end, x, z)
         fx, fz = ("xa", "za") if end == "A" else ("xb", "zb")
@@ -231,10 +235,12 @@ class RegionEditor(Editor):
         self._dragging = None
 
     def connect(self, canvas) -> None:
-        """Hook an interactive canvas's mouse events to :meth:`press`, :meth:`drag`, :meth:`release`
-        (the figure is drawn in output length units; the callbacks take the deck's)."""
+        """Draw into an interactive canvas (:meth:`use_canvas`) and hook its mouse events to
+        :meth:`press`, :meth:`drag`, :meth:`release` (the figure is drawn in output length units;
+        the callbacks take the deck's)."""
         from mvma2d.plot.printer_plot import display_length_unit
 
+        self.use_canvas(canvas)
         per_input = display_length_unit(self.deck)[2]      # display units per input unit
         canvas.mpl_connect("button_press_event", lambda e: e.xdata is not None
                            and self.press(e.xdata / per_input, e.ydata / per_input))
@@ -244,9 +250,27 @@ class RegionEditor(Editor):
 
     # -- drawing ------------------------------------------------------------------------------
 
+    def changed(self) -> None:
+        """After an edit: the text view shows the segments as they are now (so that applying it
+        never undoes a drag), then the checks and the figure."""
+        if self.current[0] is not None:
+            self._quiet = True
+            try:
+                self.text.value = self.segments_text()
+            finally:
+                self._quiet = False
+        super().changed()
+
     def describe(self) -> str:
         region, k = self.current
-        return f"{region} segment {k}: {self.deck.regions[region].segments[k]}"
+        g = self.deck.regions[region].segments[k]
+        unit = self.input_length_label
+        if not g.motion:
+            return f"{region} segment {k} '{g.name}': no position"
+        p = g.motion[0]
+        return (f"{region} segment {k} '{g.name}': A ({p.xa:g}, {p.za:g}) {unit}, B ({p.xb:g}, {p.zb:g}) {unit}; "
+                f"direction factor {g.direction_factor:+d}, edge constant {g.edge_constant:g}, "
+                f"penetration limit {g.penetration_limit:g} {unit}")
 
     def draw(self, ax) -> None:
         from mvma2d.pack import pack
