@@ -366,3 +366,67 @@ def test_form_labels_carry_their_units_and_fit(deck):
     assert regions.numbers["penetration_limit"].style.description_width == "11em"
     ellipses.select("HIP")
     assert ellipses.describe().startswith("HIP on the lower torso: centre (-0.12, 0) in")
+
+
+def test_the_workbench_edits_one_deck_across_its_editors_and_saves_it_once(deck, tmp_path):
+    """A solved posture and a moved knee bar were two files to merge by hand; now one deck."""
+    from mvma2d.widgets import Workbench
+
+    bench = Workbench(deck)
+    assert not bench.dirty and "no unsaved" in bench.marker.value
+    bench.posture.set_coordinate("lower_torso", 148.0)
+    bench.regions.select("KNEE BAR")
+    bench.regions.set_endpoint("A", 37.0, -20.0)
+    assert bench.deck.initial.angles[3] == 148.0
+    assert bench.deck.regions["KNEE BAR"].segments[0].motion[0].xa == 37.0
+    assert bench.posture.deck is bench.deck is bench.regions.deck is bench.ellipses.deck
+    assert bench.dirty and "unsaved changes" in bench.marker.value
+    # the posture editor now evaluates the moved knee bar: its model was rebuilt
+    assert bench.posture.evaluate.deck.regions["KNEE BAR"].segments[0].motion[0].xa == 37.0
+    path = tmp_path / "both.toml"
+    assert bench.save(path) == path and not bench.dirty
+    again = mvma2d.load_deck(path)
+    assert again.initial.angles[3] == 148.0 and again.regions["KNEE BAR"].segments[0].motion[0].xa == 37.0
+    assert deck.initial.angles[3] == 149.5            # the caller's deck is untouched
+
+
+def test_undo_redo_and_reset_walk_the_history_and_every_editor_follows(deck):
+    from mvma2d.widgets import Workbench
+
+    bench = Workbench(deck)
+    assert bench.undo_button.disabled and bench.redo_button.disabled
+    bench.posture.set_coordinate("lower_torso", 148.0)
+    bench.ellipses.select("HIP")
+    bench.ellipses.set_field("semi_axis_along", 5.0)
+    assert bench.position == 2
+    assert bench.undo()                                   # the ellipse again
+    assert bench.deck.ellipses["HIP"].semi_axis_along == 4.5
+    assert bench.ellipses.numbers["semi_axis_along"].value == 4.5
+    assert bench.undo()                                   # the posture again
+    assert bench.deck.initial.angles[3] == 149.5 and bench.posture.sliders["lower_torso"].value == 149.5
+    assert not bench.undo() and not bench.dirty
+    assert bench.redo() and bench.posture.sliders["lower_torso"].value == 148.0
+    bench.posture.set_coordinate("Z2", -21.0)             # a new edit drops what could be redone
+    assert bench.redo_button.disabled
+    bench.reset()
+    assert bench.deck == deck and not bench.dirty
+    assert bench.undo() and bench.deck.initial.z2 == -21.0     # reset is a step too
+
+
+def test_saving_over_a_file_asks_in_the_interface(deck, tmp_path):
+    from mvma2d.widgets import Workbench
+
+    path = tmp_path / "seated.toml"
+    path.write_text("what the user wrote\n")
+    bench = Workbench(deck)
+    bench.posture.set_coordinate("lower_torso", 148.0)
+    bench.path.value = str(path)
+    bench.save_button.click()
+    assert path.read_text() == "what the user wrote\n"     # nothing replaced unasked
+    assert bench.confirm.layout.display == "flex" and "replace it?" in bench.confirm_text.value
+    bench.keep_button.click()
+    assert bench.confirm.layout.display == "none" and path.read_text() == "what the user wrote\n"
+    bench.save_button.click()
+    bench.replace_button.click()
+    assert mvma2d.load_deck(path).initial.angles[3] == 148.0 and not bench.dirty
+    assert bench.confirm.layout.display == "none" and "saved" in bench.status.value

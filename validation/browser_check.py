@@ -63,6 +63,7 @@ def main(out: str = "browser_check") -> int:
             page.screenshot(path=str(folder / "before.png"), full_page=True)
             slider = page.locator(".widget-slider", has_text="lower_torso").first
             readout = slider.locator(".widget-readout")
+            was = readout.inner_text()
             readout.click()
             page.keyboard.press("Control+A")
             page.keyboard.type("140")
@@ -71,14 +72,22 @@ def main(out: str = "browser_check") -> int:
             page.wait_for_function("(old) => document.querySelector('img.widget-image').src !== old", arg=before,
                                    timeout=30_000)
             redrawn = time.perf_counter() - changed
-            status = page.locator(".widget-html", has_text="largest link angular acceleration").first.inner_text()
+            # the figure is redrawn before the status line is written: wait for the line to change
+            line = page.locator(".widget-html", has_text="largest link angular acceleration").first
+            old = line.inner_text()
+            try:
+                page.wait_for_function("([el, old]) => el.innerText !== old", arg=[line.element_handle(), old],
+                                       timeout=5_000)
+            except Exception:
+                pass
+            status = line.inner_text()
             page.screenshot(path=str(folder / "after.png"), full_page=True)
             browser.close()
     finally:
         server.terminate()
         server.wait(timeout=30)
     print(f"figure shown {shown:.1f} s after the page was requested (kernel start included)")
-    print(f"lower torso 149.5 -> 140 deg: figure redrawn {redrawn * 1e3:.0f} ms after Enter (browser round trip)")
+    print(f"lower torso {was} -> 140 deg: figure redrawn {redrawn * 1e3:.0f} ms after Enter (browser round trip)")
     print(f"status line now: {status}")
     print(f"screenshots: {folder / 'before.png'}, {folder / 'after.png'}")
     return 0

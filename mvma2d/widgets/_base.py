@@ -29,8 +29,9 @@ class Editor:
     through an ``ipywidgets.Image``, which every front end displays.
     """
 
-    def __init__(self, deck: Deck, *, size=(6.0, 4.5)):
-        self.deck = copy.deepcopy(deck)
+    def __init__(self, deck: Deck, *, size=(6.0, 4.5), workbench=None):
+        self.workbench = workbench
+        self._deck = None if workbench is not None else copy.deepcopy(deck)
         self.figure = Figure(figsize=size)
         self.ax = self.figure.add_subplot()
         self.image = w.Image(format="png")
@@ -44,6 +45,27 @@ class Editor:
         system = self.deck.controls.output_units or self.deck.controls.units
         self.length_label = units.label("length", system)                               # the figure's
         self.input_length_label = units.label("length", self.deck.controls.units)      # the deck's
+
+    @property
+    def deck(self) -> Deck:
+        """The deck edited: the editor's own copy, or its workbench's one deck."""
+        return self.workbench.deck if self.workbench is not None else self._deck
+
+    @deck.setter
+    def deck(self, value: Deck) -> None:
+        if self.workbench is not None:
+            self.workbench.deck = value
+        else:
+            self._deck = value
+
+    def committed(self) -> None:
+        """An edit is complete: a workbench records it (undo) and shows it in its other editors."""
+        if self.workbench is not None:
+            self.workbench.commit(self)
+
+    def refresh(self) -> None:
+        """Show the deck again after something else changed it (another editor, undo, reset)."""
+        self.redraw()
 
     def say(self, text: str, *, error: bool = False) -> None:
         colour = "#b00020" if error else "#1b5e20"
@@ -87,9 +109,10 @@ class Editor:
         problems = self.errors()
         if problems:
             self.say("; ".join(problems[:3]), error=True)
-            return
-        self.redraw()
-        self.say(self.describe())
+        else:
+            self.redraw()
+            self.say(self.describe())
+        self.committed()   # an edit with errors is kept for correction, and can be undone
 
     def describe(self) -> str:  # pragma: no cover - every editor says what it has selected
         raise NotImplementedError

@@ -25,8 +25,8 @@ class EllipseEditor(Editor):
     is kept as it was.
     """
 
-    def __init__(self, deck: Deck):
-        super().__init__(deck)
+    def __init__(self, deck: Deck, *, workbench=None):
+        super().__init__(deck, workbench=workbench)
         self._quiet = False
         self.names = w.Dropdown(description="ellipse", style=LABEL)
         self.link = w.Dropdown(options=[(b.replace("_", " "), k + 1) for k, b in enumerate(BODY_NAMES)],
@@ -54,6 +54,13 @@ class EllipseEditor(Editor):
                        w.HBox([self.new_name, self.add_button]), self.remove_button])
         self.widget = w.VBox([w.HBox([form, self.image]), w.HBox([self.path, self.overwrite, self.save_button]),
                               self.status])
+
+    def refresh(self) -> None:
+        self._refresh_lists()
+        if self.selected in self.deck.ellipses:
+            self.select(self.selected)
+        else:
+            self._select_first()
 
     def _refresh_lists(self) -> None:
         self._quiet = True
@@ -110,7 +117,9 @@ class EllipseEditor(Editor):
         values = {"semi_axis_along": 1.0, "semi_axis_across": 1.0, **values}
         self.deck.ellipses[name] = Ellipse(link=link, **values)
         self._refresh_lists()
-        return self.select(name)
+        added = self.select(name)
+        self.committed()
+        return added
 
     def remove(self, name: str) -> list:
         """Remove ellipse ``name`` and the card 106 interactions that name it; returns those."""
@@ -123,6 +132,7 @@ class EllipseEditor(Editor):
         self._refresh_lists()
         self._select_first()
         self.say(f"removed {name} and {len(dropped)} interaction{'s' * (len(dropped) != 1)} naming it")
+        self.committed()
         return dropped
 
     def describe(self) -> str:

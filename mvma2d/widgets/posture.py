@@ -55,8 +55,8 @@ class PostureEditor(Editor):
         Copied; the editor never changes the caller's deck.
     """
 
-    def __init__(self, deck: Deck):
-        super().__init__(deck)
+    def __init__(self, deck: Deck, *, workbench=None):
+        super().__init__(deck, workbench=workbench)
         self.evaluate = TimeZero(self.deck)
         self._quiet = False
         self.english = self.deck.controls.units == units.ENGLISH
@@ -145,6 +145,7 @@ class PostureEditor(Editor):
             for name, value in pending.items():
                 set_coordinate(self.deck, name, value)
             self.update()
+            self.committed()
 
     def set_coordinate(self, name: str, value: float):
         """Move one coordinate (deck units), recompute the residuals and redraw; the slider follows
@@ -152,7 +153,9 @@ class PostureEditor(Editor):
         set_coordinate(self.deck, name, float(value))
         self._show_value(name, float(value))
         self.before = None
-        return self.update()
+        found = self.update()
+        self.committed()
+        return found
 
     def _show_value(self, name: str, value: float) -> None:
         slider = self.sliders[name]
@@ -229,6 +232,21 @@ class PostureEditor(Editor):
         self._thread.start()
         return self._thread
 
+    def refresh(self) -> None:
+        """Re-read the deck (another editor, undo or reset changed it): a new time-zero model, the
+        sliders, the residuals and the figure."""
+        from mvma2d.errors import DeckError
+
+        try:
+            self.evaluate = TimeZero(self.deck)
+        except DeckError as exc:
+            self.say(f"the deck has errors; the posture waits: {exc}", error=True)
+            return
+        self.before = None
+        for name in self.sliders:
+            self._show_value(name, get_coordinate(self.deck, name))
+        self.update()
+
     def cancel(self) -> None:
         """Stop a running solve at its next evaluation; the posture stays as it was."""
         self._cancel.set()
@@ -263,6 +281,7 @@ class PostureEditor(Editor):
             self._show_value(name, get_coordinate(self.deck, name))
         self.before = before_geometry
         self.update()
+        self.committed()
         self.say("solved: before " + found.before.summary() + "<br>after " + found.after.summary())
         return found
 

@@ -28,8 +28,8 @@ class RegionEditor(Editor):
     :meth:`connect` hooks the mouse events to the same callbacks.
     """
 
-    def __init__(self, deck: Deck):
-        super().__init__(deck, size=(6.5, 4.5))
+    def __init__(self, deck: Deck, *, workbench=None):
+        super().__init__(deck, size=(6.5, 4.5), workbench=workbench)
         self._quiet = False
         self.region = w.Dropdown(description="region", options=list(self.deck.regions), style=LABEL)
         self.segment = w.Dropdown(description="segment", style=LABEL)
@@ -150,6 +150,18 @@ class RegionEditor(Editor):
         self.current = (self.current[0], segment)
         self.changed()
         return True
+
+    def refresh(self) -> None:
+        self._quiet = True
+        try:
+            self.region.options = list(self.deck.regions)
+        finally:
+            self._quiet = False
+        region, k = self.current
+        if region in self.deck.regions and k is not None and k < len(self.deck.regions[region].segments):
+            self.select(region, k)
+        elif self.deck.regions:
+            self.select(next(iter(self.deck.regions)))
 
     def _segment(self):
         region, k = self.current
