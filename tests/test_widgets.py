@@ -430,3 +430,66 @@ def test_saving_over_a_file_asks_in_the_interface(deck, tmp_path):
     bench.replace_button.click()
     assert mvma2d.load_deck(path).initial.angles[3] == 148.0 and not bench.dirty
     assert bench.confirm.layout.display == "none" and "saved" in bench.status.value
+
+
+def test_an_ellipse_dragged_on_the_canvas_follows_the_mouse_on_its_link(deck):
+    """The centre is affine in the ellipse's link coordinates; a drag of (1, -0.5) in the vehicle
+    frame moves the drawn centre by exactly that, whatever the link's angle and axis sign."""
+    from mvma2d.plot.printer_plot import deck_geometry
+
+    editor = EllipseEditor(deck)
+    names = list(editor.deck.ellipses)
+    before = deck_geometry(editor.deck).ellipses[names.index("HIP")][0]
+    assert editor.press(before[0] + 0.3, before[1]) == "HIP"
+    editor.drag(before[0] + 1.3, before[1] - 0.5)
+    editor.release()
+    after = deck_geometry(editor.deck).ellipses[names.index("HIP")][0]
+    np.testing.assert_allclose(after - before, [1.0, -0.5], atol=1e-9)
+    e = editor.deck.ellipses["HIP"]
+    assert type(e.x) is float and editor.numbers["x"].value == e.x
+    assert editor.key("right")                           # the arrow keys nudge by 0.1 in
+    np.testing.assert_allclose(deck_geometry(editor.deck).ellipses[names.index("HIP")][0] - after, [0.1, 0.0],
+                               atol=1e-9)
+    assert not editor.key("a")
+
+
+def test_arrow_keys_nudge_the_endpoint_last_picked(deck):
+    editor = RegionEditor(deck)
+    editor.press(39.29, -12.84)                          # KNEE BAR end B
+    editor.release()
+    assert editor.key("shift+up")                        # ten steps up the screen: -1 in of z
+    p = editor.deck.regions["KNEE BAR"].segments[0].motion[0]
+    assert (p.xb, p.zb) == pytest.approx((39.29, -13.84)) and (p.xa, p.za) == (36.62, -20.38)
+
+
+def test_the_workbench_draws_on_ipympl_canvases_when_it_can(deck):
+    pytest.importorskip("ipympl")
+    from ipympl.backend_nbagg import Canvas
+
+    from mvma2d.widgets import Workbench
+
+    bench = Workbench(deck)
+    assert bench.interactive
+    for editor in bench.editors:
+        assert isinstance(editor.view.children[0], Canvas) and editor.figure is editor.canvas.figure
+    still = Workbench(deck, interactive=False)
+    assert not still.interactive and still.regions.view.children[0] is still.regions.image
+
+
+def test_the_canvas_mouse_drags_an_endpoint(deck):
+    """The mouse events an interactive canvas delivers reach press, drag and release."""
+    from matplotlib.backend_bases import MouseEvent
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
+
+    editor = RegionEditor(deck)
+    canvas = FigureCanvasAgg(Figure(figsize=(6.5, 4.5)))
+    editor.connect(canvas)
+    editor.select("KNEE BAR")
+    a = editor.ax.transData.transform((36.62, -20.38))
+    b = editor.ax.transData.transform((38.62, -20.38))
+    MouseEvent("button_press_event", canvas, *a, button=1)._process()
+    MouseEvent("motion_notify_event", canvas, *b, button=1)._process()
+    MouseEvent("button_release_event", canvas, *b, button=1)._process()
+    p = editor.deck.regions["KNEE BAR"].segments[0].motion[0]
+    assert (p.xa, p.za) == pytest.approx((38.62, -20.38)) and editor._dragging is None

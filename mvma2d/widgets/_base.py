@@ -35,6 +35,7 @@ class Editor:
         self.figure = Figure(figsize=size)
         self.ax = self.figure.add_subplot()
         self.image = w.Image(format="png")
+        self.view = w.Box([self.image])     # the image, or the interactive canvas that replaces it
         self.status = w.HTML()
         self.path = w.Text(description="save as", placeholder="deck.dat or deck.toml")
         self.overwrite = w.Checkbox(description="replace an existing file", value=False)
@@ -77,12 +78,55 @@ class Editor:
 
     def use_canvas(self, canvas) -> None:
         """Draw into ``canvas``'s figure from now on (an interactive canvas, e.g. ipympl's), so that
-        what the mouse changes is what the canvas shows; the PNG image is no longer updated."""
+        what the mouse changes is what the canvas shows; the PNG image is no longer updated. A
+        canvas that is a widget takes the image's place."""
         self.canvas = canvas
         self.figure = canvas.figure
         self.figure.clear()
         self.ax = self.figure.add_subplot()
+        if isinstance(canvas, w.DOMWidget):
+            self.view.children = (canvas,)
         self.redraw()
+        if hasattr(self, "press"):
+            self._hook(canvas)
+
+    def _hook(self, canvas) -> None:
+        """The canvas's mouse to :meth:`press`, ``drag``, ``release`` and its arrow keys to ``key``
+        (the figure is drawn in output length units; the callbacks take the deck's)."""
+        from mvma2d.plot.printer_plot import display_length_unit
+
+        per_input = display_length_unit(self.deck)[2]      # display units per input unit
+        canvas.mpl_connect("button_press_event", lambda e: e.xdata is not None
+                           and self.press(e.xdata / per_input, e.ydata / per_input))
+        canvas.mpl_connect("motion_notify_event", lambda e: self._dragging is not None and e.xdata is not None
+                           and self.drag(e.xdata / per_input, e.ydata / per_input))
+        canvas.mpl_connect("button_release_event", lambda e: self.release())
+        canvas.mpl_connect("key_press_event", lambda e: self.key(e.key))
+
+    def key(self, key: str | None) -> bool:
+        """An arrow key nudges the selection by one step (0.1 in or 0.25 cm; with shift ten), up
+        being up on the screen (-z); returns whether the key was one."""
+        steps = {"left": (-1, 0), "right": (1, 0), "up": (0, -1), "down": (0, 1)}
+        name = (key or "").replace("shift+", "")
+        if name not in steps or not hasattr(self, "nudge"):
+            return False
+        step = (0.1 if self.deck.controls.units == units.ENGLISH else 0.25) * (10 if "shift+" in (key or "") else 1)
+        self.nudge(steps[name][0] * step, steps[name][1] * step)
+        return True
+
+    def interactive(self) -> bool:
+        """Replace the PNG image with an ipympl canvas of the same size that follows every change and,
+        in editors that can, takes the mouse and the arrow keys. False (the image stays) where
+        ipympl is missing."""
+        try:
+            from ipympl.backend_nbagg import Canvas, FigureManager
+        except ImportError:
+            return False
+        canvas = Canvas(Figure(figsize=self.figure.get_size_inches()))
+        FigureManager(canvas, 0)
+        canvas.header_visible = False
+        self.use_canvas(canvas)
+        return True
 
     def redraw(self) -> None:
         """Draw the deck into the figure and show it; a deck that cannot be drawn says why."""

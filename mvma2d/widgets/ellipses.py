@@ -6,6 +6,7 @@ import math
 from dataclasses import fields
 
 import ipywidgets as w
+import numpy as np
 from matplotlib.patches import Ellipse as EllipsePatch
 
 from mvma2d.deck.model import BODY_NAMES, Deck, Ellipse
@@ -48,12 +49,79 @@ class EllipseEditor(Editor):
         self.friction_class.observe(lambda c: self._quiet or self.set_field("friction_class", c["new"]),
                                     names="value")
         self.selected = None
+        self._dragging = None
         self._refresh_lists()
         self._select_first()
         form = w.VBox([self.names, self.link, *self.numbers.values(), self.material, self.friction_class,
                        w.HBox([self.new_name, self.add_button]), self.remove_button])
-        self.widget = w.VBox([w.HBox([form, self.image]), w.HBox([self.path, self.overwrite, self.save_button]),
+        self.widget = w.VBox([w.HBox([form, self.view]), w.HBox([self.path, self.overwrite, self.save_button]),
                               self.status])
+
+    # -- dragging ---------------------------------------------------------------------------
+
+    def press(self, x: float, z: float, tolerance: float = 1.0) -> str | None:
+        """Pick the ellipse whose centre is nearest (x, z) [deck length, vehicle frame at time zero],
+        within ``tolerance`` or its smaller semi-axis; returns its name or None."""
+        best, pick = math.inf, None
+        for name, c in self._centres().items():
+            e = self.deck.ellipses[name]
+            d = float(np.hypot(c[0] - x, c[1] - z))
+            if d <= max(tolerance, min(e.semi_axis_along, e.semi_axis_across)) and d < best:
+                best, pick = d, name
+        self._dragging = pick
+        if pick is not None:
+            self.select(pick)
+            self._grab = (np.array([x, z]), *self._frame(pick))
+        return pick
+
+    def drag(self, x: float, z: float) -> None:
+        """Move the picked ellipse so that the point grabbed follows (x, z) on its link."""
+        if self._dragging is None:
+            return
+        grabbed, local, centre, to_local = self._grab
+        moved = local + to_local @ (np.array([float(x), float(z)]) - grabbed)
+        self._place(self._dragging, moved)
+
+    def release(self) -> None:
+        self._dragging = None
+
+    def nudge(self, dx: float, dz: float) -> None:
+        """Move the selected ellipse's centre by (dx, dz) in the vehicle frame."""
+        if self.selected is None:
+            return
+        local, _, to_local = self._frame(self.selected)
+        self._place(self.selected, local + to_local @ np.array([float(dx), float(dz)]))
+
+    def _place(self, name: str, local) -> None:
+        e = self.deck.ellipses[name]
+        e.x, e.z = float(local[0]), float(local[1])
+        self._quiet = True
+        try:
+            self.numbers["x"].value, self.numbers["z"].value = e.x, e.z
+        finally:
+            self._quiet = False
+        self.changed()
+
+    def _centres(self) -> dict:
+        from mvma2d.plot.printer_plot import deck_geometry, display_length_unit
+
+        per_input = display_length_unit(self.deck)[2]
+        geo = deck_geometry(self.deck)
+        return {name: np.asarray(g[0]) / per_input for name, g in zip(self.deck.ellipses, geo.ellipses, strict=True)}
+
+    def _frame(self, name: str):
+        """The ellipse's link coordinates (x, z), its centre in the vehicle frame and the matrix that
+        turns a vehicle-frame move into a link-coordinate one. The centre is affine in (x, z): the
+        matrix comes from two unit moves, so no sign convention of the link axes is assumed here."""
+        e = self.deck.ellipses[name]
+        local = np.array([e.x, e.z])
+        base = self._centres()[name]
+        columns = []
+        for unit in ((1.0, 0.0), (0.0, 1.0)):
+            e.x, e.z = local[0] + unit[0], local[1] + unit[1]
+            columns.append(self._centres()[name] - base)
+        e.x, e.z = float(local[0]), float(local[1])
+        return local, base, np.linalg.inv(np.column_stack(columns))
 
     def refresh(self) -> None:
         self._refresh_lists()
@@ -61,6 +129,8 @@ class EllipseEditor(Editor):
             self.select(self.selected)
         else:
             self._select_first()
+        if self.selected is not None:
+            self.say(self.describe())
 
     def _refresh_lists(self) -> None:
         self._quiet = True

@@ -94,7 +94,7 @@ class PostureEditor(Editor):
         controls = w.VBox([self.range, *self.sliders.values()])
         actions = w.VBox([self.free, w.HBox([self.solve_button, self.cancel_button, self.progress]), self.path,
                           self.overwrite, self.save_button])
-        self.widget = w.VBox([w.HBox([controls, w.VBox([self.image, self.table])]), actions, self.status])
+        self.widget = w.VBox([w.HBox([controls, w.VBox([self.view, self.table])]), actions, self.status])
 
     def set_range(self, choice: str) -> None:
         """Centre every slider on its coordinate's value with the half-range of ``choice`` (a key of

@@ -56,12 +56,13 @@ class RegionEditor(Editor):
         self.apply_button.on_click(lambda _: self.apply_text(self.text.value))
         self.current = (None, None)
         self._dragging = None
+        self._end = "A"          # the endpoint the arrow keys move
         self._sides = []
         if self.deck.regions:
             self.select(next(iter(self.deck.regions)))
         form = w.VBox([self.region, self.material, self.friction_class, self.segment, *self.ends.values(),
                        self.direction, *self.numbers.values()])
-        self.widget = w.VBox([w.HBox([form, self.image]), w.HBox([self.text, self.apply_button]),
+        self.widget = w.VBox([w.HBox([form, self.view]), w.HBox([self.text, self.apply_button]),
                               w.HBox([self.path, self.overwrite, self.save_button]), self.status])
 
     # -- selection and fields ---------------------------------------------------------------
@@ -162,6 +163,8 @@ class RegionEditor(Editor):
             self.select(region, k)
         elif self.deck.regions:
             self.select(next(iter(self.deck.regions)))
+        if self.current[0] is not None:
+            self.say(self.describe())
 
     def _segment(self):
         region, k = self.current
@@ -236,6 +239,7 @@ class RegionEditor(Editor):
         self._dragging = pick
         if pick is not None:
             self.select(pick[0], pick[1])
+            self._end = pick[2]
         return pick
 
     def drag(self, x: float, z: float) -> None:
@@ -247,18 +251,16 @@ class RegionEditor(Editor):
         self._dragging = None
 
     def connect(self, canvas) -> None:
-        """Draw into an interactive canvas (:meth:`use_canvas`) and hook its mouse events to
-        :meth:`press`, :meth:`drag`, :meth:`release` (the figure is drawn in output length units;
-        the callbacks take the deck's)."""
-        from mvma2d.plot.printer_plot import display_length_unit
-
+        """Draw into an interactive canvas and take its mouse and arrow keys (:meth:`use_canvas`)."""
         self.use_canvas(canvas)
-        per_input = display_length_unit(self.deck)[2]      # display units per input unit
-        canvas.mpl_connect("button_press_event", lambda e: e.xdata is not None
-                           and self.press(e.xdata / per_input, e.ydata / per_input))
-        canvas.mpl_connect("motion_notify_event", lambda e: self._dragging and e.xdata is not None
-                           and self.drag(e.xdata / per_input, e.ydata / per_input))
-        canvas.mpl_connect("button_release_event", lambda e: self.release())
+
+    def nudge(self, dx: float, dz: float) -> None:
+        """Move the endpoint last picked (end A of the selected segment if none) by (dx, dz)."""
+        s = self._segment()
+        end = self._end
+        p = s.motion[0]
+        x, z = (p.xa, p.za) if end == "A" else (p.xb, p.zb)
+        self.set_endpoint(end, x + dx, z + dz)
 
     # -- drawing ------------------------------------------------------------------------------
 

@@ -31,9 +31,13 @@ class Workbench:
     ----------
     deck : Deck
         Copied; the workbench never changes the caller's deck.
+    interactive : bool or None
+        Interactive figures (ipympl): region endpoints and ellipse centres dragged with the mouse
+        and nudged with the arrow keys. None: when ipympl can be imported; otherwise (and with
+        False) static images, which every front end shows.
     """
 
-    def __init__(self, deck: Deck):
+    def __init__(self, deck: Deck, *, interactive: bool | None = None):
         self.loaded = copy.deepcopy(deck)
         self.deck = copy.deepcopy(deck)
         self.history = [copy.deepcopy(deck)]
@@ -44,6 +48,7 @@ class Workbench:
         self.ellipses = EllipseEditor(self.deck, workbench=self)
         self.regions = RegionEditor(self.deck, workbench=self)
         self.editors = (self.posture, self.ellipses, self.regions)
+        self.interactive = interactive is not False and all([e.interactive() for e in self.editors])
         for editor in self.editors:   # one save, the workbench's
             for control in (editor.path, editor.overwrite, editor.save_button):
                 control.layout.display = "none"
