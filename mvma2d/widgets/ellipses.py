@@ -22,8 +22,10 @@ class EllipseEditor(Editor):
 
     The figure is the initial posture from the input alone, the selected
     ellipse in red. Callbacks: :meth:`select`, :meth:`set_field`,
-    :meth:`add`, :meth:`remove`, :meth:`save`. Every other field of the deck
-    is kept as it was.
+    :meth:`add`, :meth:`remove`, :meth:`press`, :meth:`drag`, :meth:`release`,
+    :meth:`nudge`, :meth:`save`; on an interactive canvas (:meth:`interactive`) the mouse drags an
+    ellipse on its link and the arrow keys nudge it. Every other field of the deck is kept as it
+    was. With ``workbench`` the editor edits the workbench's one deck instead of a copy.
     """
 
     def __init__(self, deck: Deck, *, workbench=None):

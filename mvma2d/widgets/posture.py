@@ -43,16 +43,22 @@ class PostureEditor(Editor):
     """Slide the occupant into position and watch the time-zero residuals of slide 7-8.
 
     One slider per coordinate (link angles [deg], X2, Z2, neck length and
-    shoulder xs, zs [deck length]); the stick figure with the interior and the
-    contact forces at time zero; the residuals; a button that runs
-    :func:`mvma2d.positioning.solve_equilibrium` on the chosen coordinates;
-    saving to a card or TOML deck. Callbacks: :meth:`set_coordinate`,
-    :meth:`solve`, :meth:`save`; ``widget`` is the whole editor to display.
+    shoulder xs, zs [deck length]) over a fine range around the loaded value
+    (:data:`RANGES`, widened by the range control), updating while dragged at the
+    pace the redraw allows; the stick figure with the interior and the contact
+    forces and accelerations at time zero; the residuals, coloured against their
+    goal (:data:`GOALS`); a button that runs
+    :func:`mvma2d.positioning.solve_equilibrium` on the chosen coordinates in the
+    background (with progress and cancel); saving to a card or TOML deck.
+    Callbacks: :meth:`set_coordinate`, :meth:`set_range`, :meth:`solve`,
+    :meth:`cancel`, :meth:`save`; ``widget`` is the whole editor to display.
 
     Parameters
     ----------
     deck : Deck
         Copied; the editor never changes the caller's deck.
+    workbench : Workbench, optional
+        Edit the workbench's one deck instead of a copy (:class:`mvma2d.widgets.Workbench`).
     """
 
     def __init__(self, deck: Deck, *, workbench=None):
@@ -86,7 +92,7 @@ class PostureEditor(Editor):
         self.progress = w.HTML()
         self._cancel = threading.Event()
         self._thread: threading.Thread | None = None
-        self.before = None    # the posture a solve started from, drawn in grey until the next change
+        self.before = None    # the posture a solve started from, drawn dashed until the next change
         self.table = w.HTML()
         self.residuals = None
         self.last_update_seconds = 0.0

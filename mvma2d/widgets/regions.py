@@ -24,8 +24,9 @@ class RegionEditor(Editor):
     a prescribed intrusion keeps its shape. Callbacks: :meth:`select`,
     :meth:`set_segment_field`, :meth:`set_endpoint`, :meth:`set_region_field`, :meth:`apply_text`,
     :meth:`press`, :meth:`drag`, :meth:`release`, :meth:`save`. Dragging
-    needs an interactive matplotlib canvas (ipympl in a notebook):
-    :meth:`connect` hooks the mouse events to the same callbacks.
+    needs an interactive matplotlib canvas (ipympl in a notebook): :meth:`interactive` makes
+    one, :meth:`connect` takes one; the arrow keys nudge the endpoint last picked (:meth:`nudge`).
+    With ``workbench`` the editor edits the workbench's one deck instead of a copy.
     """
 
     def __init__(self, deck: Deck, *, workbench=None):
