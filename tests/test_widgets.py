@@ -493,3 +493,20 @@ def test_the_canvas_mouse_drags_an_endpoint(deck):
     MouseEvent("button_release_event", canvas, *b, button=1)._process()
     p = editor.deck.regions["KNEE BAR"].segments[0].motion[0]
     assert (p.xa, p.za) == pytest.approx((38.62, -20.38)) and editor._dragging is None
+
+
+def test_a_mouse_drag_is_one_step_of_the_workbench_history(deck):
+    """Found in Voila: every motion event was a step, so undo went back one event of the drag."""
+    from mvma2d.widgets import Workbench
+
+    bench = Workbench(deck, interactive=False)
+    regions = bench.regions
+    regions.press(36.62, -20.38)
+    for x in (37.0, 37.5, 38.0, 38.5):
+        regions.drag(x, -20.38)
+    assert bench.position == 0                      # nothing recorded mid-drag
+    regions.release()
+    assert bench.position == 1
+    assert bench.posture.evaluate.deck.regions["KNEE BAR"].segments[0].motion[0].xa == 38.5
+    bench.undo()
+    assert bench.deck.regions["KNEE BAR"].segments[0].motion[0].xa == 36.62

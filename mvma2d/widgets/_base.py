@@ -60,8 +60,9 @@ class Editor:
             self._deck = value
 
     def committed(self) -> None:
-        """An edit is complete: a workbench records it (undo) and shows it in its other editors."""
-        if self.workbench is not None:
+        """An edit is complete: a workbench records it (undo) and shows it in its other editors.
+        During a mouse drag nothing is complete until the button is released: a drag is one step."""
+        if self.workbench is not None and getattr(self, "_dragging", None) is None:
             self.workbench.commit(self)
 
     def refresh(self) -> None:

@@ -85,7 +85,10 @@ class EllipseEditor(Editor):
         self._place(self._dragging, moved)
 
     def release(self) -> None:
-        self._dragging = None
+        """End a drag: the whole drag is one step of a workbench's history."""
+        dragged, self._dragging = self._dragging, None
+        if dragged is not None:
+            self.committed()
 
     def nudge(self, dx: float, dz: float) -> None:
         """Move the selected ellipse's centre by (dx, dz) in the vehicle frame."""

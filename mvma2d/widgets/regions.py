@@ -249,7 +249,10 @@ class RegionEditor(Editor):
             self.set_endpoint(self._dragging[2], x, z)
 
     def release(self) -> None:
-        self._dragging = None
+        """End a drag: the whole drag is one step of a workbench's history."""
+        dragged, self._dragging = self._dragging, None
+        if dragged is not None:
+            self.committed()
 
     def connect(self, canvas) -> None:
         """Draw into an interactive canvas and take its mouse and arrow keys (:meth:`use_canvas`)."""
