@@ -21,12 +21,14 @@ LABEL = {"description_width": "11em"}
 
 
 class Editor:
-    """Base of the editors: ``deck`` is the editor's own copy; every change goes to it.
+    """Base of the editors: ``deck`` is the editor's own copy, or with ``workbench`` the workbench's
+    one deck; every change goes to it, and each completed edit is reported (:meth:`committed`).
 
     Subclasses build their controls, call :meth:`redraw` after each change
     and keep their callbacks plain methods, so tests drive them without a
     browser. The figure is a matplotlib ``Figure`` (no pyplot state) shown
-    through an ``ipywidgets.Image``, which every front end displays.
+    through an ``ipywidgets.Image``, which every front end displays, or on an
+    interactive canvas (:meth:`interactive`, :meth:`use_canvas`).
     """
 
     def __init__(self, deck: Deck, *, size=(6.0, 4.5), workbench=None):
