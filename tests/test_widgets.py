@@ -316,7 +316,9 @@ def test_the_front_ends_snapped_echo_of_a_solved_posture_changes_nothing(deck):
     editor.solve(settle_time=0.0)
     solved = copy.deepcopy(editor.deck.initial)
     slider = editor.sliders["lower_torso"]
-    slider.value = round(slider.value / slider.step) * slider.step     # what the front end sends back
+    snapped = round(slider.value / slider.step) * slider.step
+    assert snapped != solved.angles[3]                                  # the echo differs from the deck
+    slider.value = snapped                                              # what the front end sends back
     assert editor.deck.initial == solved and editor.before is not None
     slider.value = slider.value + slider.step                           # one step of a real drag
     assert editor.deck.initial.angles[3] == pytest.approx(slider.value) and editor.before is None

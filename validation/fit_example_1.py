@@ -155,8 +155,9 @@ def main() -> int:
     warnings.simplefilter("ignore")
     pd.set_option("display.width", 250)
     base = mvma2d.load_deck(DECK)
-    guess = criteria(mvma2d.simulate(base))
-    z0 = mvma2d.simulate(base).table(48)["hip z [in]"].iloc[0]
+    run = mvma2d.simulate(base)
+    guess = criteria(run)
+    z0 = run.table(48)["hip z [in]"].iloc[0]
     bounds = {k: (lo, hi) for k, (lo, hi, _) in FREE.items()}
     client = False if args.serial else None
     t0 = time.perf_counter()

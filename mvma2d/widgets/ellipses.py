@@ -122,10 +122,12 @@ class EllipseEditor(Editor):
         local = np.array([e.x, e.z])
         base = self._centres()[name]
         columns = []
-        for unit in ((1.0, 0.0), (0.0, 1.0)):
-            e.x, e.z = local[0] + unit[0], local[1] + unit[1]
-            columns.append(self._centres()[name] - base)
-        e.x, e.z = float(local[0]), float(local[1])
+        try:
+            for unit in ((1.0, 0.0), (0.0, 1.0)):
+                e.x, e.z = local[0] + unit[0], local[1] + unit[1]
+                columns.append(self._centres()[name] - base)
+        finally:   # the probe moves must never stay in the deck
+            e.x, e.z = float(local[0]), float(local[1])
         return local, base, np.linalg.inv(np.column_stack(columns))
 
     def refresh(self) -> None:
