@@ -96,15 +96,15 @@ def test_region_editor_moves_an_intruding_segment_with_its_motion(deck):
     assert editor.ends["xa"].value == pytest.approx(before[0][0] + 1.0)
 
 
-def test_region_editor_drags_the_nearest_endpoint(deck):
+def test_region_editor_drags_the_nearest_endpoint_by_the_dragged_amount(deck):
     editor = RegionEditor(deck)
-    bar = editor.deck.regions["KNEE BAR"].segments[0].motion[0]
+    bar = deck.regions["KNEE BAR"].segments[0].motion[0]
     picked = editor.press(bar.xb + 0.2, bar.zb - 0.1)
     assert picked == ("KNEE BAR", 0, "B") and editor.current == ("KNEE BAR", 0)
-    editor.drag(bar.xb + 2.0, bar.zb)
+    editor.drag(bar.xb + 2.2, bar.zb - 0.6)       # the pointer moves 2 in along x, 0.5 in up
     editor.release()
-    assert editor.deck.regions["KNEE BAR"].segments[0].motion[0].xb == pytest.approx(
-        deck.regions["KNEE BAR"].segments[0].motion[0].xb + 2.0)
+    moved = editor.deck.regions["KNEE BAR"].segments[0].motion[0]
+    assert (moved.xb, moved.zb) == pytest.approx((bar.xb + 2.0, bar.zb - 0.5))
     assert editor.press(-100.0, -100.0) is None
 
 
@@ -512,3 +512,53 @@ def test_a_mouse_drag_is_one_step_of_the_workbench_history(deck):
     assert bench.posture.evaluate.deck.regions["KNEE BAR"].segments[0].motion[0].xa == 38.5
     bench.undo()
     assert bench.deck.regions["KNEE BAR"].segments[0].motion[0].xa == 36.62
+
+
+def test_a_hidden_tab_draws_what_changed_only_when_it_is_shown(deck):
+    """Found in Voila: a posture drag redrew the ellipse and region figures on their hidden tabs too,
+    tripling the time to the painted posture figure."""
+    from mvma2d.widgets import Workbench
+
+    bench = Workbench(deck, interactive=False)
+    shown = bench.regions.image.value
+    bench.posture.set_coordinate("lower_torso", 140.0)
+    assert bench.regions.image.value == shown and bench.regions._stale
+    bench.tabs.selected_index = 2
+    assert bench.regions.image.value != shown and not bench.regions._stale
+    assert bench.posture.hidden and bench.ellipses.hidden
+
+
+def test_a_canvas_redraws_only_the_drawing_while_the_axes_stay_as_they_were(deck):
+    """Blitting: the axes of the last full draw are reused while the view holds; the image is the
+    one a full draw makes, but for where the drawing crosses the frame (drawn over it, not under)."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
+
+    editor = PostureEditor(deck)
+    canvas = FigureCanvasAgg(Figure(figsize=(6.0, 4.5)))
+    full_draws = []
+    canvas.mpl_connect("draw_event", lambda e: full_draws.append(1))
+    editor.use_canvas(canvas)
+    canvas.draw()
+    drawn = len(full_draws)
+    limits = editor.ax.get_xlim(), editor.ax.get_ylim()
+    editor.set_coordinate("lower_torso", get_coordinate(editor.deck, "lower_torso") + 1.0)
+    assert (editor.ax.get_xlim(), editor.ax.get_ylim()) == limits      # the view held
+    assert len(full_draws) == drawn                                    # and was not drawn anew
+    blitted = np.asarray(canvas.buffer_rgba()).copy()
+    canvas.draw()
+    full = np.asarray(canvas.buffer_rgba())
+    assert blitted.shape == full.shape
+    differ = np.any(blitted != full, axis=2).mean()
+    assert 0 <= differ < 0.005, f"{differ:.2%} of the pixels differ from a full draw"
+    editor.set_coordinate("lower_torso", get_coordinate(editor.deck, "lower_torso") - 60.0)
+    assert len(full_draws) == drawn + 2, "a posture that leaves the view draws the axes anew"
+
+
+def test_the_view_holds_while_the_drawing_stays_well_inside_it(deck):
+    editor = PostureEditor(deck)
+    points = np.array([[0.0, 0.0], [10.0, 20.0]])
+    first = editor.frame(points)
+    assert editor.frame(points + 0.3) == first                  # a small move: the same frame
+    assert editor.frame(points * 0.5) != first                  # shrunk well inside: refitted
+    assert editor.frame(points + 5.0) != first                  # out of it: refitted

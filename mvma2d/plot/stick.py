@@ -59,10 +59,12 @@ def draw_posture(ax, geo: Geometry, *, arrows=(), force_scale: float = 0.0, labe
     rel = geo.points
     draw_links(ax, geo)
     ax.plot(*rel[:L.NB].T, "ko", ms=3)
+    # with fixed limits the ellipses need not widen them (their Bezier extents cost 2 ms apiece)
+    add = ax.add_patch if limits is None else ax.add_artist
     for centre, along, across, angle in geo.ellipses:
         # z down: a counterclockwise angle as drawn is a negative angle of matplotlib's (x, z) axes
-        ax.add_patch(Ellipse(centre, 2 * along, 2 * across, angle=-math.degrees(angle), fill=False,
-                             color="tab:blue", lw=1))
+        add(Ellipse(centre, 2 * along, 2 * across, angle=-math.degrees(angle), fill=False,
+                    color="tab:blue", lw=1))
     for _, ends in geo.segments:
         ax.plot(*ends.T, "-", color="tab:brown", lw=2)
     for _, route in geo.belts:

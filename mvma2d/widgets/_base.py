@@ -45,6 +45,11 @@ class Editor:
         self.save_button.on_click(lambda _: self.save(self.path.value, overwrite=self.overwrite.value))
         self.redraw_seconds = 0.0
         self.canvas = None
+        self.hidden = False        # a workbench tab not shown: its figure waits until it is (show)
+        self._stale = False
+        self._limits = None        # the frame kept while what is drawn stays inside it
+        self._background = None    # an interactive canvas's axes without the drawing (blitting)
+        self._background_key = None
         system = self.deck.controls.output_units or self.deck.controls.units
         self.length_label = units.label("length", system)                               # the figure's
         self.input_length_label = units.label("length", self.deck.controls.units)      # the deck's
@@ -71,6 +76,27 @@ class Editor:
         """Show the deck again after something else changed it (another editor, undo, reset)."""
         self.redraw()
 
+    def show(self) -> None:
+        """The editor is on screen again: draw what changed while it was hidden."""
+        self.hidden = False
+        if self._stale:
+            self.redraw()
+
+    def frame(self, points):
+        """Axis limits around ``points`` that stay put while the drawing stays well inside them, so
+        the view does not jitter during a drag (and an interactive canvas redraws only the drawing)."""
+        from mvma2d.plot.stick import frame_limits
+
+        new = frame_limits(points)
+        old = self._limits
+        if old is not None:
+            inside = all(min(o) <= min(n) and max(n) <= max(o) for o, n in zip(old, new))
+            extent = [(max(n) - min(n)) / (max(o) - min(o)) for o, n in zip(old, new)]
+            if inside and min(extent) >= 0.8:
+                return old
+        self._limits = frame_limits(points, margin=0.08)
+        return self._limits
+
     def say(self, text: str, *, error: bool = False) -> None:
         colour = "#b00020" if error else "#1b5e20"
         self.status.value = f"<span style='color:{colour}'>{text}</span>"
@@ -89,6 +115,7 @@ class Editor:
         self.ax = self.figure.add_subplot()
         if isinstance(canvas, w.DOMWidget):
             self.view.children = (canvas,)
+        canvas.mpl_connect("draw_event", lambda e: self._capture_background())
         self.redraw()
         if hasattr(self, "press"):
             self._hook(canvas)
@@ -131,11 +158,36 @@ class Editor:
         self.use_canvas(canvas)
         return True
 
+    def _drawing(self) -> list:
+        """The artists :meth:`draw` made (the axes, ticks and labels are kept between redraws)."""
+        return [*self.ax.lines, *self.ax.patches, *self.ax.texts, *self.ax.collections]
+
+    def _axes_key(self):
+        """What the axes without the drawing look like: their background can be reused while it holds."""
+        ax = self.ax
+        return (ax.get_xlim(), ax.get_ylim(), ax.get_title(), ax.get_xlabel(), ax.get_ylabel(),
+                tuple(self.figure.bbox.size), self.figure.dpi)
+
+    def _capture_background(self) -> None:
+        """After a full draw of the canvas (the drawing is animated, so left out): keep the axes as
+        the background, then draw the drawing on them; the canvas sends the image after this."""
+        if not hasattr(self.canvas, "copy_from_bbox"):
+            return
+        self._background = self.canvas.copy_from_bbox(self.figure.bbox)
+        self._background_key = self._axes_key()
+        for artist in self._drawing():
+            self.ax.draw_artist(artist)
+
     def redraw(self) -> None:
-        """Draw the deck into the figure and show it; a deck that cannot be drawn says why."""
+        """Draw the deck into the figure and show it; a deck that cannot be drawn says why. A hidden
+        editor only notes that its figure is out of date (:meth:`show` draws it)."""
+        if self.hidden:
+            self._stale = True
+            return
+        self._stale = False
         start = time.perf_counter()
         # remove the drawn artists but keep the axes: rebuilding the ticks took half the redraw
-        for artist in [*self.ax.lines, *self.ax.patches, *self.ax.texts, *self.ax.collections]:
+        for artist in self._drawing():
             artist.remove()
         try:
             self.draw(self.ax)
@@ -143,12 +195,27 @@ class Editor:
             self.say(f"cannot draw this deck: {exc}", error=True)
             return
         if self.canvas is not None:
-            self.canvas.draw_idle()
+            self._to_canvas()
         else:
             buffer = io.BytesIO()
             self.figure.savefig(buffer, format="png", dpi=80)
             self.image.value = buffer.getvalue()
         self.redraw_seconds = time.perf_counter() - start
+
+    def _to_canvas(self) -> None:
+        """Onto the interactive canvas: while the axes look as they did at the last full draw, only
+        the drawing is drawn over their saved background and sent (a third of a full draw's time,
+        and no round trip to the browser); otherwise a full draw is asked for."""
+        drawing = self._drawing()
+        for artist in drawing:
+            artist.set_animated(True)
+        if self._background is None or self._background_key != self._axes_key():
+            self.canvas.draw_idle()
+            return
+        self.canvas.restore_region(self._background)
+        for artist in drawing:
+            self.ax.draw_artist(artist)
+        self.canvas.blit(self.figure.bbox)
 
     def changed(self) -> None:
         """After an edit: report the deck's errors (the edit stays, for correction), or redraw and

@@ -226,13 +226,13 @@ class EllipseEditor(Editor):
 
     def draw(self, ax) -> None:
         from mvma2d.plot.printer_plot import deck_geometry
-        from mvma2d.plot.stick import draw_posture, frame_limits
+        from mvma2d.plot.stick import draw_posture
 
         if self.errors():
             raise ValueError("; ".join(self.errors()[:2]))
         geo = deck_geometry(self.deck)
         draw_posture(ax, geo, label=self.length_label, title="from the input: selected ellipse in red",
-                     limits=frame_limits(geo.outline_points()))
+                     limits=self.frame(geo.outline_points()))
         names = list(self.deck.ellipses)
         if self.selected in names:
             centre, along, across, angle = geo.ellipses[names.index(self.selected)]

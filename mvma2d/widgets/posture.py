@@ -12,7 +12,7 @@ import numpy as np
 from mvma2d.deck import units
 from mvma2d.deck.model import Deck
 from mvma2d.plot.printer_plot import geometry
-from mvma2d.plot.stick import draw_links, draw_posture, force_arrows, frame_limits
+from mvma2d.plot.stick import draw_links, draw_posture, force_arrows
 from mvma2d.positioning.equilibrium import (
     COORDINATES,
     DEFAULT_FREE,
@@ -189,7 +189,7 @@ class PostureEditor(Editor):
         metres = units.to_si("length", self.deck.controls.output_units or self.deck.controls.units)
         geo = self._geometry()
         arrows = force_arrows(run.histories(0)["applied"][0], run.vehicle_half[0], metres, self.evaluate.force_unit)
-        limits = frame_limits(geo.outline_points())
+        limits = self.frame(geo.outline_points())
         width = limits[0][1] - limits[0][0]
         scale = 0.15 * width / self.residuals.weight if self.residuals.weight > 0 else 0.0
         if self.before is not None:

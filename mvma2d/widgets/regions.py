@@ -241,12 +241,17 @@ class RegionEditor(Editor):
         if pick is not None:
             self.select(pick[0], pick[1])
             self._end = pick[2]
+            p = self.deck.regions[pick[0]].segments[pick[1]].motion[0]
+            self._grab = (x, z, *((p.xa, p.za) if pick[2] == "A" else (p.xb, p.zb)))
         return pick
 
     def drag(self, x: float, z: float) -> None:
-        """Move the picked endpoint to (x, z)."""
+        """Move the picked endpoint by as much as the pointer moved since the press (it does not
+        jump to the pointer, which need only be near it), to a thousandth of a length unit: a
+        pixel is a hundred times coarser, and the text view shows no rounding noise."""
         if self._dragging is not None:
-            self.set_endpoint(self._dragging[2], x, z)
+            x0, z0, ex, ez = self._grab
+            self.set_endpoint(self._dragging[2], round(ex + float(x) - x0, 3), round(ez + float(z) - z0, 3))
 
     def release(self) -> None:
         """End a drag: the whole drag is one step of a workbench's history."""
@@ -293,7 +298,7 @@ class RegionEditor(Editor):
     def draw(self, ax) -> None:
         from mvma2d.pack import pack
         from mvma2d.plot.printer_plot import deck_geometry
-        from mvma2d.plot.stick import draw_posture, frame_limits, hatch_material_sides
+        from mvma2d.plot.stick import draw_posture, hatch_material_sides
 
         if self.errors():
             raise ValueError("; ".join(self.errors()[:2]))
@@ -305,7 +310,7 @@ class RegionEditor(Editor):
             names = list(self.deck.regions)
             selected = sum(len(self.deck.regions[n].segments) for n in names[:names.index(self.current[0])])
             selected += self.current[1]
-        limits = frame_limits(geo.outline_points())
+        limits = self.frame(geo.outline_points())
         draw_posture(ax, geo, label=self.length_label, title="material sides hatched; selected segment red",
                      limits=limits)
         hatch_material_sides(ax, geo, self._sides, 0.03 * (limits[0][1] - limits[0][0]), highlight=selected)

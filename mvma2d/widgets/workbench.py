@@ -70,12 +70,23 @@ class Workbench:
         self.save_button.on_click(lambda _: self.save(self.path.value))
         self.replace_button.on_click(lambda _: self.save(self.path.value, overwrite=True))
         self.keep_button.on_click(lambda _: self._ask(None))
-        tabs = w.Tab(children=[e.widget for e in self.editors])
+        self.tabs = tabs = w.Tab(children=[e.widget for e in self.editors])
         for k, title in enumerate(("posture", "ellipses", "regions")):
             tabs.set_title(k, title)
+        tabs.observe(lambda change: self.show_tab(change["new"]), names="selected_index")
+        self.show_tab(0)
         bar = w.HBox([self.undo_button, self.redo_button, self.reset_button, self.marker])
         self.widget = w.VBox([bar, tabs, w.HBox([self.path, self.save_button]), self.confirm, self.status])
         self._show_state()
+
+    def show_tab(self, index: int) -> None:
+        """The editor of tab ``index`` is on screen: it draws what changed meanwhile; the others
+        draw nothing until they are shown (a posture drag redraws one figure, not three)."""
+        for k, editor in enumerate(self.editors):
+            if k == index:
+                editor.show()
+            else:
+                editor.hidden = True
 
     @property
     def dirty(self) -> bool:

@@ -1,0 +1,120 @@
+"""The positioning workbench in a real browser: Voila serves notebooks/positioning_workbench.ipynb,
+headless Chromium shows it, the mouse drags a posture slider and a knee bar endpoint, the
+keyboard nudges the endpoint, and the deck saved from the page is read back.
+
+Skips, saying why, where Voila, Playwright or Chromium is missing (``pip install -e
+".[browser]"``, ``apt-get install chromium``). Screenshots go to build/browser_test/ (or
+``$MVMA2D_BROWSER_SCREENSHOTS``): before.png, slider.png, dragged.png.
+"""
+
+import os
+import time
+import warnings
+from pathlib import Path
+
+import pytest
+
+import mvma2d
+from mvma2d.deck.validate import validate
+from mvma2d.positioning import get_coordinate
+from validation import browser
+
+ROOT = Path(__file__).resolve().parents[1]
+WORKBENCH = ROOT / "notebooks" / "positioning_workbench.ipynb"
+SHOTS = Path(os.environ.get("MVMA2D_BROWSER_SCREENSHOTS", ROOT / "build" / "browser_test"))
+
+pytestmark = pytest.mark.skipif(browser.missing() is not None, reason=f"browser test: {browser.missing()}")
+
+
+def wait_until(condition, timeout: float = 30.0, what: str = "the page") -> None:
+    end = time.monotonic() + timeout
+    while not condition():
+        if time.monotonic() > end:
+            raise AssertionError(f"{what} did not change within {timeout:g} s")
+        time.sleep(0.1)
+
+
+def field(page, label: str):
+    return page.locator(".widget-text:visible", has_text=label).first.locator("input")
+
+
+def test_the_workbench_in_a_browser_positions_drags_saves_and_reloads(tmp_path):
+    SHOTS.mkdir(parents=True, exist_ok=True)
+    saved = tmp_path / "positioned.dat"
+    with browser.voila(WORKBENCH) as url, browser.page_at(url) as page:
+        status = page.locator(".widget-html", has_text="largest link angular acceleration").first
+        status.wait_for(timeout=180_000)
+        figure = browser.visible_figure(page)
+        page.wait_for_function("() => window.__paints.length > 0", timeout=60_000)
+        page.screenshot(path=str(SHOTS / "before.png"), full_page=True)
+
+        # a posture slider, dragged with the mouse by 20 px of its track
+        slider, handle = browser.slider_handle(page, "lower_torso")
+        start, per_pixel = browser.slider_value(slider), browser.slider_scale(slider)
+        image, text = browser.canvas_image(figure), status.inner_text()
+        box = handle.bounding_box()
+        x, y = box["x"] + box["width"] / 2, box["y"] + box["height"] / 2
+        page.mouse.move(x, y)
+        page.mouse.down()
+        page.mouse.move(x + 20, y, steps=5)
+        page.mouse.up()
+        wait_until(lambda: status.inner_text() != text, what="the residual line")
+        wait_until(lambda: browser.canvas_image(figure) != image, what="the posture figure")
+        angle = browser.slider_value(slider)
+        # one pixel of the track and one step of the slider (0.1 deg) of play
+        assert angle - start == pytest.approx(20 * per_pixel, abs=per_pixel + 0.1)
+        page.screenshot(path=str(SHOTS / "slider.png"), full_page=True)
+
+        # the knee bar's end A dragged 2 in along x on the regions tab's canvas
+        page.get_by_role("tab", name="regions").first.click()
+        xa, za = field(page, "xa [in]"), field(page, "za [in]")
+        xa.wait_for()
+        wait_until(lambda: browser.visible_figure(page).is_visible(), what="the regions tab")
+        figure = browser.visible_figure(page)
+        x0, z0 = float(xa.input_value()), float(za.input_value())
+        canvas = browser.CanvasMap(page, figure)
+        image = browser.canvas_image(figure)
+        px, py = canvas.pixel(x0, z0)
+        page.mouse.move(px, py)
+        page.mouse.down()
+        for k in range(1, 11):
+            page.mouse.move(px + 0.2 * k / canvas.per_pixel[0], py, steps=2)
+            time.sleep(0.1)
+        page.mouse.up()
+        wait_until(lambda: float(xa.input_value()) != x0, what="the xa field")
+        time.sleep(1.0)
+        resolution = abs(canvas.per_pixel[0])
+        dragged = float(xa.input_value())
+        assert dragged - x0 == pytest.approx(2.0, abs=1.5 * resolution)
+        assert float(za.input_value()) == pytest.approx(z0, abs=1.5 * abs(canvas.per_pixel[1]))
+        assert browser.canvas_image(figure) != image
+        segments = page.locator(".widget-textarea:visible textarea").first.input_value()
+        assert f"{dragged:g}" in segments, "the text view shows the dragged endpoint"
+
+        # the arrow key nudges the endpoint last dragged by 0.1 in (the canvas has the focus)
+        page.keyboard.press("ArrowRight")
+        wait_until(lambda: float(xa.input_value()) != dragged, what="the xa field after the arrow key")
+        nudged = float(xa.input_value())
+        assert nudged == pytest.approx(dragged + 0.1, abs=1e-9)
+        said = page.locator(".widget-html:visible", has_text="KNEE BAR segment 0").first
+        wait_until(lambda: f"A ({nudged:g}, " in said.inner_text(), what="the status line")
+        assert f"{nudged:g}" in page.locator(".widget-textarea:visible textarea").first.input_value()
+        page.screenshot(path=str(SHOTS / "dragged.png"), full_page=True)
+
+        # one save, from the page
+        field(page, "save as").fill(str(saved))
+        page.get_by_role("button", name="save deck").first.click()
+        wait_until(saved.exists, what="the saved file")
+        page.locator(".widget-html", has_text="saved").first.wait_for(timeout=30_000)
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", mvma2d.DeckWarning)
+        loaded = mvma2d.load_deck(ROOT / "decks" / "tutorial_example_1.dat")
+        back = mvma2d.load_deck(saved)
+    assert get_coordinate(back, "lower_torso") == pytest.approx(angle, abs=0.005)
+    bar = back.regions["KNEE BAR"].segments[0].motion[0]
+    assert (bar.xa, bar.za) == pytest.approx((nudged, z0), abs=1e-6)
+    # the notebook's own cell set lower_torso and undid a knee bar edit; the rest is as loaded
+    assert back.ellipses == loaded.ellipses and back.materials == loaded.materials
+    # mvma2d check: the same warnings as the loaded deck, and no error
+    assert [i.severity for i in validate(back)] == [i.severity for i in validate(loaded)]

@@ -1,0 +1,191 @@
+"""A notebook in a real browser: Voila serving it, headless Chromium (the system's, driven by
+Playwright) showing it, and the measurements the browser checks share.
+
+Used by tests/test_browser.py and validation/widget_timing.py.
+Needs ``pip install -e ".[browser]"`` and a Chromium (Debian: ``apt-get install chromium``).
+"""
+
+from __future__ import annotations
+
+import contextlib
+import os
+import re
+import shutil
+import socket
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+FLAGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
+         "--disable-background-networking", "--disable-component-update", "--disable-sync"]
+
+# Every image ipympl draws into a figure's canvas stamps the page clock, and every input event
+# does too, so that a change is timed from the event to the canvas painted with its result
+# (the frame after the draw), on one clock.
+TIMING_SCRIPT = """
+window.__paints = [];
+window.__inputs = [];
+const draw = CanvasRenderingContext2D.prototype.drawImage;
+CanvasRenderingContext2D.prototype.drawImage = function (...args) {
+  const result = draw.apply(this, args);
+  if (this.canvas.closest && this.canvas.closest('.jupyter-matplotlib-canvas-div')) {
+    requestAnimationFrame(() => window.__paints.push(performance.now()));
+  }
+  return result;
+};
+for (const type of ['pointerdown', 'pointermove', 'pointerup', 'keydown']) {
+  window.addEventListener(type, (e) => window.__inputs.push([type, e.timeStamp]), true);
+}
+"""
+
+
+def chromium() -> str | None:
+    """The system's Chromium, or None."""
+    return os.environ.get("MVMA2D_CHROMIUM") or shutil.which("chromium") or shutil.which("chromium-browser")
+
+
+def missing() -> str | None:
+    """Why a browser check cannot run here (None when it can)."""
+    for module in ("playwright", "voila"):
+        try:
+            __import__(module)
+        except ImportError:
+            return f"{module} is not installed (pip install -e \".[browser]\")"
+    if chromium() is None:
+        return "no Chromium on this machine (Debian: apt-get install chromium)"
+    return None
+
+
+def free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+@contextlib.contextmanager
+def voila(notebook: Path):
+    """Serve ``notebook`` with Voila on a free local port; yields its address."""
+    port = free_port()
+    log = open(os.devnull, "w")
+    server = subprocess.Popen(
+        [sys.executable, "-m", "voila", notebook.name, "--no-browser", f"--port={port}",
+         "--Voila.ip=127.0.0.1"],
+        cwd=notebook.parent, stdout=log, stderr=subprocess.STDOUT)
+    try:
+        yield f"http://127.0.0.1:{port}/"
+    finally:
+        server.terminate()
+        try:
+            server.wait(timeout=30)
+        except subprocess.TimeoutExpired:
+            server.kill()
+        log.close()
+
+
+@contextlib.contextmanager
+def page_at(url: str, *, width: int = 1400, height: int = 1100):
+    """A Chromium page that has loaded ``url`` (retried while the server starts), timing script
+    installed."""
+    from playwright.sync_api import sync_playwright
+
+    with sync_playwright() as p:
+        browser = p.chromium.launch(executable_path=chromium(), args=FLAGS, headless=True)
+        try:
+            page = browser.new_page(viewport={"width": width, "height": height})
+            page.add_init_script(TIMING_SCRIPT)
+            for attempt in range(60):
+                try:
+                    page.goto(url, timeout=180_000)
+                    break
+                except Exception:
+                    if attempt == 59:
+                        raise
+                    time.sleep(1)
+            yield page
+        finally:
+            browser.close()
+
+
+def visible_figure(page):
+    """The ipympl figure shown now (other tabs' figures are hidden)."""
+    for figure in page.locator(".jupyter-matplotlib-figure").all():
+        if figure.is_visible():
+            return figure
+    raise LookupError("no interactive figure is visible")
+
+
+def pointer_readout(page, figure, px: float, py: float) -> tuple[float, float]:
+    """The data coordinates ipympl's footer reads out with the pointer at (px, py) of the canvas."""
+    box = figure.locator(".jupyter-matplotlib-canvas-div").bounding_box()
+    footer = figure.locator(".jupyter-matplotlib-footer")
+    before = footer.inner_text()
+    page.mouse.move(box["x"] + px, box["y"] + py)
+    with contextlib.suppress(Exception):
+        page.wait_for_function("([el, old]) => el.innerText !== old", arg=[footer.element_handle(), before],
+                               timeout=5_000)
+    text = footer.inner_text().replace("\u2212", "-")
+    numbers = [float(v) for v in re.findall(r"[-+]?\d+\.?\d*", text)]
+    if len(numbers) < 2:
+        raise LookupError(f"the figure's footer gives no coordinates: {text!r}")
+    return numbers[0], numbers[1]
+
+
+class CanvasMap:
+    """Data coordinates to page pixels on one figure, from the readout at two points."""
+
+    def __init__(self, page, figure):
+        self.box = figure.locator(".jupyter-matplotlib-canvas-div").bounding_box()
+        (x1, z1) = pointer_readout(page, figure, 150, 100)
+        (x2, z2) = pointer_readout(page, figure, 450, 300)
+        self.origin = (x1, z1)
+        self.per_pixel = ((x2 - x1) / 300, (z2 - z1) / 200)   # data units per pixel, each axis
+
+    def pixel(self, x: float, z: float) -> tuple[float, float]:
+        return (self.box["x"] + 150 + (x - self.origin[0]) / self.per_pixel[0],
+                self.box["y"] + 100 + (z - self.origin[1]) / self.per_pixel[1])
+
+
+def canvas_image(figure) -> str:
+    """The figure's canvas as a data URL (to tell whether it changed)."""
+    return figure.locator(".jupyter-matplotlib-canvas-div canvas").first.evaluate("c => c.toDataURL()")
+
+
+def paints_since(page, t0: float) -> list[float]:
+    """Page-clock times [ms] of canvas paints after ``t0``."""
+    return page.evaluate("t0 => window.__paints.filter(t => t > t0)", t0)
+
+
+def now(page) -> float:
+    return page.evaluate("performance.now()")
+
+
+def wait_for_paint(page, t0: float, *, quiet: float = 0.4, timeout: float = 30.0) -> float:
+    """Wait until a canvas has been painted after ``t0`` [ms, page clock] and nothing more is
+    painted for ``quiet`` seconds; the time of the last paint [ms]."""
+    page.wait_for_function("t0 => window.__paints.some(t => t > t0)", arg=t0, timeout=timeout * 1e3)
+    count = len(paints_since(page, t0))
+    while True:
+        time.sleep(quiet)
+        paints = paints_since(page, t0)
+        if len(paints) == count:
+            return paints[-1]
+        count = len(paints)
+
+
+def slider_handle(page, description: str):
+    slider = page.locator(".widget-slider", has_text=description).first
+    return slider, slider.locator(".noUi-handle").first
+
+
+def slider_value(slider) -> float:
+    return float(slider.locator(".widget-readout").inner_text().replace("\u2212", "-"))
+
+
+def slider_scale(slider) -> float:
+    """Slider units per pixel of its track."""
+    handle = slider.locator(".noUi-handle").first
+    low, high = (float(handle.get_attribute(a)) for a in ("aria-valuemin", "aria-valuemax"))
+    track = slider.locator(".noUi-base").first.bounding_box()
+    return (high - low) / track["width"]
