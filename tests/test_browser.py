@@ -118,3 +118,46 @@ def test_the_workbench_in_a_browser_positions_drags_saves_and_reloads(tmp_path):
     assert back.ellipses == loaded.ellipses and back.materials == loaded.materials
     # mvma2d check: the same warnings as the loaded deck, and no error
     assert [i.severity for i in validate(back)] == [i.severity for i in validate(loaded)]
+
+
+NOTEBOOKS = sorted((ROOT / "notebooks").glob("*.ipynb"))
+
+
+@pytest.fixture(scope="module")
+def voila_notebooks():
+    with browser.voila(ROOT / "notebooks") as url:
+        yield url
+
+
+@pytest.mark.parametrize("notebook", NOTEBOOKS, ids=[n.stem for n in NOTEBOOKS])
+def test_every_notebook_runs_in_voila_and_its_controls_show_their_numbers(voila_notebooks, notebook):
+    """Issue 17: interactive() showed the figure but never the returned numbers; and a notebook that
+    passes under nbclient need not render in a browser."""
+    tries = notebook.with_suffix(".py").read_text().count("explore(")
+    with browser.page_at(voila_notebooks + "voila/render/" + notebook.name) as page:
+        page.locator("body").wait_for(timeout=300_000)
+        page.wait_for_load_state("networkidle", timeout=300_000)
+        if tries:
+            page.locator(".widget-interact").first.wait_for(timeout=300_000)
+        assert browser.errors_shown(page) == []
+        records = browser.try_controls(page)
+        assert len(records) == tries, "every explore cell shows its control"
+        for r in records:
+            assert r["after"] != r["before"], f"{r['control']}: the drag moved the slider"
+            assert r["shown"], f"{r['control']}: the numbers and their baseline are shown: {r['table'][:300]}"
+        assert browser.errors_shown(page) == []
+
+
+def test_an_error_in_a_notebook_is_seen_in_the_browser(tmp_path):
+    """The check above is not vacuous: a cell that raises is found on the page."""
+    import nbformat
+
+    notebook = tmp_path / "raises.ipynb"
+    nb = nbformat.v4.new_notebook(cells=[nbformat.v4.new_code_cell("print('fine')"),
+                                         nbformat.v4.new_code_cell("raise ValueError('a bad deck value')")])
+    nb.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3", "language": "python"}
+    nbformat.write(nb, notebook)
+    with browser.voila(notebook) as url, browser.page_at(url) as page:
+        page.wait_for_load_state("networkidle", timeout=300_000)
+        found = browser.errors_shown(page)
+    assert found and "a bad deck value" in found[0]

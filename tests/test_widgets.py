@@ -392,6 +392,27 @@ def test_the_workbench_edits_one_deck_across_its_editors_and_saves_it_once(deck,
     assert deck.initial.angles[3] == 149.5            # the caller's deck is untouched
 
 
+
+def test_a_solved_posture_and_a_moved_knee_bar_are_one_deck_mvma2d_check_accepts(deck, tmp_path, capsys):
+    """Issue 17's criterion: one file, with the same warnings as the loaded deck and no error."""
+    from mvma2d.cli import main
+    from mvma2d.widgets import Workbench
+
+    bench = Workbench(deck, interactive=False)
+    found = bench.posture.solve()
+    bench.regions.select("KNEE BAR")
+    bench.regions.set_endpoint("A", 37.0, -20.0)
+    path = tmp_path / "positioned.dat"
+    assert bench.save(path) == path
+    back = mvma2d.load_deck(path)
+    assert back.initial.angles == pytest.approx(found.deck.initial.angles, abs=0.01)   # card precision
+    assert back.regions["KNEE BAR"].segments[0].motion[0].xa == 37.0
+    assert main(["check", str(DECKS / "tutorial_example_1.dat")]) == 0
+    loaded = capsys.readouterr().out.splitlines()[-1]
+    assert main(["check", str(path)]) == 0
+    checked = capsys.readouterr().out.splitlines()[-1]
+    assert checked.split(": ", 1)[1] == loaded.split(": ", 1)[1] == "0 errors, 3 warnings"
+
 def test_undo_redo_and_reset_walk_the_history_and_every_editor_follows(deck):
     from mvma2d.widgets import Workbench
 

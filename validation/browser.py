@@ -65,14 +65,19 @@ def free_port() -> int:
 
 
 @contextlib.contextmanager
-def voila(notebook: Path):
-    """Serve ``notebook`` with Voila on a free local port; yields its address."""
+def voila(path: Path):
+    """Serve a notebook, or a folder of them, with Voila on a free local port; yields the address
+    (a folder's notebook NAME is at ``address + "voila/render/NAME"``). Errors show with their
+    tracebacks; the kernel of a page closed is shut down within seconds."""
+    path = Path(path)
     port = free_port()
     log = open(os.devnull, "w")
     server = subprocess.Popen(
-        [sys.executable, "-m", "voila", notebook.name, "--no-browser", f"--port={port}",
-         "--Voila.ip=127.0.0.1"],
-        cwd=notebook.parent, stdout=log, stderr=subprocess.STDOUT)
+        [sys.executable, "-m", "voila", path.name if path.is_file() else ".", "--no-browser",
+         f"--port={port}", "--Voila.ip=127.0.0.1", "--show_tracebacks=True",
+         # a closed page's kernel goes within seconds, not when the server stops
+         "--MappingKernelManager.cull_interval=2", "--MappingKernelManager.cull_idle_timeout=4"],
+        cwd=path.parent if path.is_file() else path, stdout=log, stderr=subprocess.STDOUT)
     try:
         yield f"http://127.0.0.1:{port}/"
     finally:
@@ -189,3 +194,49 @@ def slider_scale(slider) -> float:
     low, high = (float(handle.get_attribute(a)) for a in ("aria-valuemin", "aria-valuemax"))
     track = slider.locator(".noUi-base").first.bounding_box()
     return (high - low) / track["width"]
+
+
+def try_controls(page, timeout: float = 120.0) -> list[dict]:
+    """Drag the first slider of every "Try it" control (an ``explore`` widget) 40 % of its track
+    towards its far end, as a student would, and wait for the numbers table to gain its
+    ``baseline`` column; one record per control (description, values before and after, seconds
+    to the new table, the table's text)."""
+    records = []
+    boxes = page.locator(".widget-interact")
+    for k in range(boxes.count()):
+        box = boxes.nth(k)
+        slider = box.locator(".widget-slider").first
+        if slider.count() == 0:
+            continue
+        handle = slider.locator(".noUi-handle").first
+        handle.scroll_into_view_if_needed()
+        low, high, now_ = (float(handle.get_attribute(a)) for a in ("aria-valuemin", "aria-valuemax", "aria-valuenow"))
+        track = slider.locator(".noUi-base").first.bounding_box()
+        direction = 1 if now_ - low <= high - now_ else -1
+        hb = handle.bounding_box()
+        x, y = hb["x"] + hb["width"] / 2, hb["y"] + hb["height"] / 2
+        before = slider.locator(".widget-readout").inner_text()
+        output = box.locator(".widget-output").first
+        start = time.monotonic()
+        page.mouse.move(x, y)
+        page.mouse.down()
+        page.mouse.move(x + direction * 0.4 * track["width"], y, steps=8)
+        page.mouse.up()
+        table = ""
+        while time.monotonic() - start < timeout:
+            table = output.inner_text()
+            if "baseline" in table:
+                break
+            time.sleep(0.2)
+        records.append({"control": slider.locator(".widget-label").first.inner_text(), "before": before,
+                        "after": slider.locator(".widget-readout").inner_text(),
+                        "seconds": time.monotonic() - start, "shown": "baseline" in table, "table": table})
+    return records
+
+
+def errors_shown(page) -> list[str]:
+    """The text of every error or traceback output on the page."""
+    texts = page.locator("[data-mime-type='application/vnd.jupyter.stderr']").all_inner_texts()
+    texts += page.locator(".voila-error, .jp-OutputArea-output.error").all_inner_texts()
+    pattern = re.compile(r"Traceback|^\w*(Error|Exception)\b|There was an error", re.MULTILINE)
+    return [t for t in texts if pattern.search(t)]

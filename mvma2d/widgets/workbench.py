@@ -78,6 +78,8 @@ class Workbench:
         bar = w.HBox([self.undo_button, self.redo_button, self.reset_button, self.marker])
         self.widget = w.VBox([bar, tabs, w.HBox([self.path, self.save_button]), self.confirm, self.status])
         self._show_state()
+        if interactive and not self.interactive:
+            self.status.value = "ipympl cannot be imported: the figures are static images (pip install ipympl)"
 
     def show_tab(self, index: int) -> None:
         """The editor of tab ``index`` is on screen: it draws what changed meanwhile; the others
