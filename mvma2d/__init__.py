@@ -9,7 +9,7 @@ Public API::
     mvma2d.check_step(deck)    # does halving the integration step change the result?
     mvma2d.sweep(deck, {"controls.integration_step": [1.0, 0.5]})   # variants (on Dask) -> a table
     mvma2d.calibrate(deck, {"friction[0].mu0": (0.1, 0.5)}, mvma2d.Target(test, 4, "position"))
-    result.to_csv("out/")
+    result.to_csv("out/")      # plain CSV and datapackage.json; mvma2d.read_csv reads one back
     result.save("run.npz"); mvma2d.load_result("run.npz")
     mvma2d.save_deck(deck, "example1.toml")
 """
@@ -19,11 +19,12 @@ from mvma2d.deck.model import Deck
 from mvma2d.errors import DeckError, DeckIssue, DeckWarning, ResultFileError, SimulationError
 from mvma2d.io.decks import load_deck, save_deck
 from mvma2d.results.result import Result, load_result
+from mvma2d.results.tables import read_csv
 from mvma2d.simulate import simulate
 from mvma2d.step_check import check_step
 from mvma2d.sweeps import sweep
 
 __version__ = "0.1.0"
 __all__ = ["Deck", "DeckError", "DeckIssue", "DeckWarning", "ResultFileError", "SimulationError", "Result",
-           "load_deck", "save_deck", "simulate", "check_step", "sweep", "calibrate", "Target", "load_result",
+           "load_deck", "save_deck", "simulate", "check_step", "sweep", "calibrate", "Target", "load_result", "read_csv",
            "__version__"]

@@ -82,7 +82,7 @@ def cmd_run(args) -> int:
 #: the figures that draw the recorded run, left out when it recorded nothing
 RECORD_FIGURES = ("energy_account.png", "stick_figures.png", "animation.gif")
 #: files every run writes besides the category tables and figures
-FIXED_NAMES = ("energy_account.csv", "energy_account.png", "stick_figures.png", "45_printer_plots.txt",
+FIXED_NAMES = ("energy_account.csv", "datapackage.json", "energy_account.png", "stick_figures.png", "45_printer_plots.txt",
                "printout.txt", "summary.txt", "result.npz")
 
 
@@ -227,7 +227,7 @@ def belt_peaks(result) -> str:
 
 def summary(result, deck_path) -> str:
     from mvma2d.results import categories
-    from mvma2d.results.result import title_lines
+    from mvma2d.results.format import title_lines
 
     lines = [f"mvma2d run of {deck_path}", *title_lines(result.deck)]
     c = result.deck.controls

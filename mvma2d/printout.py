@@ -12,7 +12,8 @@ from __future__ import annotations
 
 from mvma2d.deck.model import DEFAULT_CATEGORY_ORDER
 from mvma2d.results import categories
-from mvma2d.results.result import Result, title_lines
+from mvma2d.results.format import title_lines
+from mvma2d.results.result import Result
 
 #: a line printer's width [characters]
 LINE_WIDTH = 132

@@ -122,20 +122,25 @@ def test_acceleration_editing_sets_small_values_to_zero(deck):
     assert (acc == 0).sum() > 10  # the quiet tail after 90 ms
 
 
-def test_csv_reads_back_with_titles_on_top(result, tmp_path):
+def test_csv_is_plain_and_its_titles_are_in_the_data_package(result, tmp_path):
+    import json
+
     paths = result.to_csv(tmp_path)
-    assert len(paths) == len(result.categories) + 1 > 20   # and the energy account
-    assert paths[-1].name == "energy_account.csv"
-    energy = pd.read_csv(paths[-1], comment="#")
+    assert len(paths) == len(result.categories) + 2 > 20   # the energy account and datapackage.json
+    assert [p.name for p in paths[-2:]] == ["energy_account.csv", "datapackage.json"]
+    energy = pd.read_csv(paths[-2])
     assert list(energy.columns) == list(result.energy().columns)
     assert paths[0].name == "00_formatted_printout_of_input_quantities.csv"
     path = paths[1]
     assert path.name == "01_vehicle_response.csv"
-    head = path.read_text().splitlines()[:3]
-    assert head[0] == "# MVMA 2-D TUTORIAL EXAMPLE #1"
-    assert head[2] == "# category 1: Vehicle Response"
-    back = pd.read_csv(path, comment="#")
+    assert path.read_text().splitlines()[0] == ",".join(result.table(1).columns)
+    back = pd.read_csv(path)
     np.testing.assert_allclose(back.to_numpy(), result.table(1).to_numpy(), rtol=1e-9)
+    package = json.loads(paths[-1].read_text())
+    assert package["title"] == "MVMA 2-D TUTORIAL EXAMPLE #1"
+    first = next(r for r in package["resources"] if r["path"] == path.name)
+    assert first["title"] == "category 1: Vehicle Response" and first["rows"] == len(back)
+    assert {"name": "time [ms]", "type": "number", "unit": "ms"} in first["schema"]["fields"]
 
 
 def test_saved_result_reloads_identically(result, tmp_path):

@@ -20,7 +20,7 @@ def test_run_writes_tables_figures_summary_and_result(tmp_path, capsys):
                  "10_body_link_angles.png", "46_head_center_of_gravity_motion.csv", "summary.txt", "result.npz"):
         assert name in names
     assert sum(n.endswith(".csv") for n in names) > 20
-    table = pd.read_csv(out / "01_vehicle_response.csv", comment="#")
+    table = pd.read_csv(out / "01_vehicle_response.csv")
     assert len(table) == 41
     assert (out / "01_vehicle_response.png").stat().st_size > 10_000
 
@@ -144,11 +144,11 @@ def test_report_redoes_the_output_step_with_other_output_cards(tmp_path, capsys,
     assert [line.split(":")[0] for line in printed.splitlines() if line.startswith("CATEGORY ")] == [
         "CATEGORY 1", "CATEGORY 6", "CATEGORY 8"]
     assert "femur load (category 40" in (out / "summary.txt").read_text()
-    unfiltered = pd.read_csv(out / "08_unfiltered_severity_indices.csv", comment="#").set_index("measure")
-    filtered = pd.read_csv(out / "09_filtered_severity_indices.csv", comment="#").set_index("measure")
+    unfiltered = pd.read_csv(out / "08_unfiltered_severity_indices.csv").set_index("measure")
+    filtered = pd.read_csv(out / "09_filtered_severity_indices.csv").set_index("measure")
     # card 1004 now filters at 300 / 400 Hz, below the 500 Hz the 1 ms record resolves: HIC drops a little
     assert filtered.loc["head HIC", "value"] < unfiltered.loc["head HIC", "value"]
-    before = pd.read_csv(run / "08_unfiltered_severity_indices.csv", comment="#").set_index("measure")
+    before = pd.read_csv(run / "08_unfiltered_severity_indices.csv").set_index("measure")
     assert unfiltered.loc["head HIC", "value"] == pytest.approx(before.loc["head HIC", "value"], rel=1e-12)
 
 
@@ -183,6 +183,6 @@ def test_run_that_stops_at_its_first_step_writes_what_it_can(tmp_path, capsys):
     assert "Traceback" not in said.err and "the solution has run away; at t = 0 ms" in said.err
     written = sorted(p.name for p in out.iterdir() if not p.name.startswith("."))
     assert written == sorted(["00_formatted_printout_of_input_quantities.csv", "02_real_line_region_parameters.csv",
-                              "45_printer_plots.txt", "energy_account.csv", "printout.txt", "result.npz",
+                              "45_printer_plots.txt", "datapackage.json", "energy_account.csv", "printout.txt", "result.npz",
                               "summary.txt"])
     assert "the run recorded nothing" in (out / "printout.txt").read_text()

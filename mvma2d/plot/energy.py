@@ -8,8 +8,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 from mvma2d.results.energy import RESIDUAL_LIMIT, energy_account
-from mvma2d.results.format import display_system, unit
-from mvma2d.results.result import title_lines
+from mvma2d.results.format import display_system, title_lines, unit
 
 
 def energy_groups(account) -> dict[str, np.ndarray]:

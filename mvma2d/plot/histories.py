@@ -7,7 +7,7 @@ import math
 import matplotlib.pyplot as plt
 
 from mvma2d.results import categories
-from mvma2d.results.result import title_lines
+from mvma2d.results.format import title_lines
 
 
 def plot_category(result, category, *, columns=None, units=None, every_step=False, ncols=3, figsize=None):

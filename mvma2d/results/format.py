@@ -57,3 +57,10 @@ def unit(kind: str, system: str, gravity: float) -> tuple[float, str]:
         return 1.0, SI_LABELS[kind]
     number = units.ENGLISH if system == "english" else units.METRIC
     return units.to_si(kind, number), units.label(kind, number)
+
+
+def title_lines(deck) -> list[str]:
+    """The page-heading lines: run title (card 100) and the sub-titles (200-900)."""
+    run = deck.titles.get(100, "").strip()
+    subs = " ".join(deck.titles[n].strip() for n in sorted(deck.titles) if n != 100 and deck.titles[n].strip())
+    return [line for line in (run, subs) if line]

@@ -18,11 +18,11 @@ from mvma2d.errors import DeckError, ResultFileError
 from mvma2d.io.text import read_toml, write_toml
 from mvma2d.pack import pack
 from mvma2d.results import categories
-from mvma2d.results.belts import CSV_NAME as BELTS_CSV
 from mvma2d.results.belts import belt_forces
 from mvma2d.results.energy import energy_table
 from mvma2d.results.format import display_system
 from mvma2d.results.registry import BUILDERS
+from mvma2d.results.tables import write_tables
 
 FORMAT_VERSION = 7  # 2: contact outputs (histories["contacts"]); 3: the MU record's body angles; 4: the energy
 #                     account; 5: the applied force record (histories["applied"]); 6: the belts' energy
@@ -132,7 +132,8 @@ class Result:
             return "not computed by this version of mvma2d"
         return None
 
-    def table(self, category, *, units: str | None = None, every_step: bool = False) -> pd.DataFrame:
+    def table(self, category, *, units: str | None = None, every_step: bool = False,
+              index: str | None = None) -> pd.DataFrame:
         """One output category as a DataFrame.
 
         Parameters
@@ -144,12 +145,23 @@ class Result:
         every_step : bool
             Rows at every integration step instead of every output step, for
             the categories recorded that finely (category 1).
+        index : {None, 'time'}
+            'time': the time column [ms] as the index (repeated in the long tables, such as
+            category 4's one row per contact and time).
         """
         n = categories.lookup(category)
         reason = self.unavailable(n)
         if reason is not None:
             raise KeyError(f"category {n} ({categories.TITLES[n]}): {reason}")
-        return BUILDERS[n](self, display_system(self.deck, units), every_step)
+        table = BUILDERS[n](self, display_system(self.deck, units), every_step)
+        if index is None:
+            return table
+        if index != "time":
+            raise ValueError(f"index {index!r}: expected None or 'time'")
+        time = [c for c in table.columns if str(c).startswith("time [")]
+        if not time:
+            raise ValueError(f"category {n} ({categories.TITLES[n]}) is not a time history: it has no time column")
+        return table.set_index(time[0])
 
     def energy(self, *, units: str | None = None) -> pd.DataFrame:
         """The energy account at the output times (:mod:`mvma2d.results.energy`).
@@ -173,38 +185,17 @@ class Result:
         return belt_forces(self, display_system(self.deck, units))
 
     def to_csv(self, folder, *, units: str | None = None) -> list[Path]:
-        """Write one CSV per available category into ``folder``; return the paths.
+        """Write every available category, the belt pages and the energy account as plain CSV into
+        ``folder`` (one header row, names with their units), with ``datapackage.json`` describing
+        them (:mod:`mvma2d.results.tables`); returns the paths. ``pandas.read_csv`` reads each back,
+        :func:`mvma2d.read_csv` adds the description.
 
-        Each file starts with comment lines (``#``) naming the deck's titles and
-        the category; ``pandas.read_csv(path, comment="#")`` reads it back.
+        Parameters
+        ----------
+        units : {None, 'english', 'metric', 'si'}
+            None takes the deck's output unit system.
         """
-        folder = Path(folder)
-        folder.mkdir(parents=True, exist_ok=True)
-        written = []
-        for n in self.categories:
-            path = folder / f"{categories.slug(n)}.csv"
-            with path.open("w", encoding="utf-8", newline="") as fh:
-                for line in title_lines(self.deck):
-                    fh.write(f"# {line}\n")
-                fh.write(f"# category {n}: {categories.TITLES[n]}\n")
-                self.table(n, units=units).to_csv(fh, index=False, float_format="%.10g")
-            written.append(path)
-        if self.model.belts.active and 4 in self.categories:
-            path = folder / BELTS_CSV
-            with path.open("w", encoding="utf-8", newline="") as fh:
-                for line in title_lines(self.deck):
-                    fh.write(f"# {line}\n")
-                fh.write(f"# category 4: {categories.TITLES[4]}: the belt pages\n")
-                self.belts(units=units).to_csv(fh, index=False, float_format="%.10g")
-            written.append(path)
-        path = folder / "energy_account.csv"
-        with path.open("w", encoding="utf-8", newline="") as fh:
-            for line in title_lines(self.deck):
-                fh.write(f"# {line}\n")
-            fh.write("# energy account (mvma2d.results.energy)\n")
-            self.energy(units=units).to_csv(fh, index=False, float_format="%.10g")
-        written.append(path)
-        return written
+        return write_tables(self, folder, units=units)
 
     def save(self, path) -> Path:
         """Save to a ``.npz`` file that :func:`load_result` reads back."""
@@ -215,13 +206,6 @@ class Result:
         arrays = {f"h_{name}": value for name, value in self.histories.items()}
         np.savez_compressed(path, deck=np.array(write_toml(self.deck)), meta=np.array(json.dumps(meta)), **arrays)
         return path if path.suffix == ".npz" else path.with_suffix(path.suffix + ".npz")
-
-
-def title_lines(deck: Deck) -> list[str]:
-    """The page-heading lines: run title (card 100) and the sub-titles (200-900)."""
-    run = deck.titles.get(100, "").strip()
-    subs = " ".join(deck.titles[n].strip() for n in sorted(deck.titles) if n != 100 and deck.titles[n].strip())
-    return [line for line in (run, subs) if line]
 
 
 #: every history a saved result holds: (trailing dimensions, the length its first dimension shares)
