@@ -11,9 +11,6 @@ import numpy as np
 
 #: exit status after Ctrl-C (128 + SIGINT, as shells report it)
 INTERRUPTED = 130
-STEP_CATEGORIES = {1, 6}  # recorded at every integration step: figures draw them that finely
-#: categories drawn as figures by `run` (every category is written as CSV)
-FIGURE_CATEGORIES = (1, 10, 15, 46, 47, 48, 49)
 
 
 def _load(path):
@@ -36,9 +33,6 @@ def _load(path):
 
 
 def cmd_run(args) -> int:
-    import matplotlib
-
-    matplotlib.use("Agg")  # files only: no display needed, none opened
     import mvma2d
     from mvma2d.output_folder import FolderError, check_folder
 
@@ -75,20 +69,31 @@ def cmd_run(args) -> int:
             bar.close()
     if result is None:
         return 1
-    code = write_outputs(result, out, args.force, args.deck, args.gif)
+    code = write_outputs(result, out, args.force, args.deck, args.gif, figures=args.figures, only=args.only)
     return INTERRUPTED if interrupted else code
 
 
 #: the figures that draw the recorded run, left out when it recorded nothing
 RECORD_FIGURES = ("energy_account.png", "stick_figures.png", "animation.gif")
+#: every topic sheet `run` may draw (mvma2d.plot.sheets.SHEETS names them; kept here so that the
+#: folder check before a run does not import matplotlib)
+SHEET_NAMES = ("injury.png", "contact_forces.png", "leg_loads.png", "vehicle_motion.png")
 #: files every run writes besides the category tables and figures
-FIXED_NAMES = ("energy_account.csv", "datapackage.json", "energy_account.png", "stick_figures.png", "45_printer_plots.txt",
-               "printout.txt", "summary.txt", "result.npz")
+FIXED_NAMES = ("energy_account.csv", "datapackage.json", "printout.txt", "summary.txt", "result.npz")
+#: the figures of the run besides the sheets, and its printer plots
+FIGURE_NAMES = ("energy_account.png", "stick_figures.png")
+PRINTER_PLOTS = "45_printer_plots.txt"
 
 
-def output_names(result, gif: bool) -> list[str]:
-    """The files a run writes for this result (no figures of the run when it recorded nothing)."""
-    names = _names(result.categories, gif, bool(result.model.belts.active) and 4 in result.categories)
+def output_names(result, gif: bool, figures: bool = True, only=None) -> list[str]:
+    """The files a run writes for this result (no figures of the run when it recorded nothing;
+    none with ``figures`` False; only the tables of the categories in ``only`` when given)."""
+    from mvma2d.plot.sheets import SHEETS
+
+    available = [n for n in result.categories if only is None or n in only]
+    sheets = [name for name, _, has in SHEETS if has(result)] if figures else []
+    belts = bool(result.model.belts.active) and 4 in available
+    names = _names(available, gif and figures, belts, sheets, figures, only is None or 45 in only)
     if len(result.time) == 0:
         names = [n for n in names if n not in RECORD_FIGURES]
     return names
@@ -98,29 +103,31 @@ def possible_names(gif: bool) -> list[str]:
     """Every file a run may write, whatever its categories: what the folder is checked for before a run."""
     from mvma2d.results import categories
 
-    return _names(categories.TITLES, gif, True)
+    return _names(categories.TITLES, gif, True, SHEET_NAMES, True, True)
 
 
-def _names(available, gif: bool, belts: bool) -> list[str]:
+def _names(available, gif: bool, belts: bool, sheets, figures: bool, printer_plots: bool) -> list[str]:
     from mvma2d.plot.belts import FIGURE_NAME
     from mvma2d.results import categories
     from mvma2d.results.belts import CSV_NAME
 
-    drawn = [n for n in FIGURE_CATEGORIES if n in available]
-    return ([f"{categories.slug(n)}.csv" for n in available] + [CSV_NAME, FIGURE_NAME] * belts
-            + [f"{categories.slug(n)}.png" for n in drawn] + list(FIXED_NAMES) + ["animation.gif"] * gif)
+    return ([f"{categories.slug(n)}.csv" for n in available] + [CSV_NAME] * belts + [FIGURE_NAME] * (belts and figures)
+            + list(sheets) + list(FIGURE_NAMES) * figures + [PRINTER_PLOTS] * printer_plots + list(FIXED_NAMES)
+            + ["animation.gif"] * gif)
 
 
-def write_outputs(result, out: Path, force: bool, source, gif: bool = False) -> int:
+def write_outputs(result, out: Path, force: bool, source, gif: bool = False, *, figures: bool = True,
+                  only=None) -> int:
     """Every output of a result into ``out``: CSV tables, figures, printer plots, printout, summary,
-    the result, and with ``gif`` an animation. Written into a staging folder and moved into place
-    when all are written (``mvma2d.output_folder``)."""
+    the result, and with ``gif`` an animation; no figures with ``figures`` False, and only the
+    tables (and printout pages) of the categories in ``only`` when given. Written into a staging
+    folder and moved into place when all are written (``mvma2d.output_folder``)."""
     from mvma2d.output_folder import FolderError, staged
 
-    names = output_names(result, gif)
+    names = output_names(result, gif, figures, only)
     try:
         with staged(out, names, force) as staging:
-            _write_files(result, staging, source, gif)
+            _write_files(result, staging, source, gif and figures, figures, only)
     except FolderError as exc:
         print(exc, file=sys.stderr)
         return 1
@@ -129,15 +136,39 @@ def write_outputs(result, out: Path, force: bool, source, gif: bool = False) -> 
     return 0 if result.completed else 1
 
 
-def _write_files(result, folder: Path, source, gif: bool) -> None:
-    from mvma2d.plot.histories import plot_category
-    from mvma2d.results import categories
+def _write_files(result, folder: Path, source, gif: bool, figures: bool = True, only=None) -> None:
+    result.to_csv(folder, categories=only)
+    if figures:
+        _draw_figures(result, folder, gif)
+    from mvma2d.plot.printer_plot import printer_plot_text
 
-    result.to_csv(folder)
-    for n in FIGURE_CATEGORIES:
-        if n in result.categories:
-            fig = plot_category(result, n, every_step=n in STEP_CATEGORIES)
-            fig.savefig(folder / f"{categories.slug(n)}.png", dpi=120)
+    order = None
+    plots = None
+    if only is None or 45 in only:
+        plots = printer_plot_text(result)
+        (folder / PRINTER_PLOTS).write_text(plots, encoding="utf-8")
+    if only is not None:
+        from mvma2d.printout import print_order
+
+        order = [n for n in print_order(result) if n in only] + sorted(set(only) - set(print_order(result)))
+    from mvma2d.printout import printout
+
+    (folder / "printout.txt").write_text(printout(result, printer_plots=plots, categories=order), encoding="utf-8")
+    result.save(folder / "result.npz")
+    (folder / "summary.txt").write_text(summary(result, source), encoding="utf-8")
+
+
+def _draw_figures(result, folder: Path, gif: bool) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")  # files only: no display needed, none opened
+    import matplotlib.pyplot as plt
+
+    from mvma2d.plot.sheets import SHEETS
+
+    for name, sheet, has in SHEETS:
+        if has(result):
+            sheet(result).savefig(folder / name, dpi=100)
     if result.model.belts.active and 4 in result.categories:
         from mvma2d.plot.belts import FIGURE_NAME, plot_belts
 
@@ -153,16 +184,6 @@ def _write_files(result, folder: Path, source, gif: bool) -> None:
         from mvma2d.plot.stick import save_gif
 
         save_gif(result, folder / "animation.gif")
-    from mvma2d.plot.printer_plot import printer_plot_text
-
-    (folder / "45_printer_plots.txt").write_text(printer_plot_text(result), encoding="utf-8")
-    from mvma2d.printout import printout
-
-    (folder / "printout.txt").write_text(printout(result), encoding="utf-8")
-    result.save(folder / "result.npz")
-    (folder / "summary.txt").write_text(summary(result, source), encoding="utf-8")
-    import matplotlib.pyplot as plt
-
     plt.close("all")
 
 
@@ -212,7 +233,7 @@ def cmd_report(args) -> int:
         result.deck = deck
         source = f"{args.result} with {path}"
     out = Path(args.out) if args.out else Path("results") / (Path(args.result).stem + "_report")
-    return write_outputs(result, out, args.force, source, args.gif)
+    return write_outputs(result, out, args.force, source, args.gif, figures=args.figures, only=args.only)
 
 
 def belt_peaks(result) -> str:
@@ -424,6 +445,33 @@ def cmd_sweep(args) -> int:
     return 0
 
 
+def categories_list(text: str) -> frozenset:
+    """``--only``'s value: category numbers and ranges, e.g. ``1,4,6-9``."""
+    from mvma2d.results import categories
+
+    chosen = set()
+    for part in text.split(","):
+        part = part.strip()
+        try:
+            low, _, high = part.partition("-")
+            numbers = range(int(low), int(high or low) + 1)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{part!r} is not a category number or range (e.g. 1,4,6-9)") from None
+        unknown = [n for n in numbers if n not in categories.TITLES]
+        if unknown or not numbers:
+            raise argparse.ArgumentTypeError(f"{part!r}: the categories are 0 to {max(categories.TITLES)}")
+        chosen.update(numbers)
+    return frozenset(chosen)
+
+
+def _output_options(p) -> None:
+    p.add_argument("--no-figures", dest="figures", action="store_false",
+                   help="write no figures (tables, printout, summary and result only)")
+    p.add_argument("--only", type=categories_list, metavar="CATEGORIES",
+                   help="tables and printout pages of these categories only, e.g. 1,4,6-9 "
+                        "(the energy account, summary and result always)")
+
+
 def main(argv=None) -> int:
     from mvma2d import __version__
 
@@ -435,6 +483,7 @@ def main(argv=None) -> int:
     p.add_argument("--out", help="results folder (default results/<deck name>)")
     p.add_argument("--force", action="store_true", help="write into a folder that holds other files")
     p.add_argument("--gif", action="store_true", help="also write animation.gif, a frame per output time")
+    _output_options(p)
     p.set_defaults(func=cmd_run)
     p = sub.add_parser("report", help="the output step again from a saved result.npz, without simulating")
     p.add_argument("result", help="a result.npz written by run")
@@ -442,6 +491,7 @@ def main(argv=None) -> int:
     p.add_argument("--out", help="folder (default results/<result name>_report)")
     p.add_argument("--force", action="store_true", help="write into a folder that holds other files")
     p.add_argument("--gif", action="store_true", help="also write animation.gif, a frame per output time")
+    _output_options(p)
     p.set_defaults(func=cmd_report)
     p = sub.add_parser("check", help="list every error and warning in a deck")
     p.add_argument("deck")

@@ -24,13 +24,15 @@ def print_order(result: Result) -> list[int]:
     return list(result.deck.output.categories) or list(DEFAULT_CATEGORY_ORDER)
 
 
-def category_text(result: Result, category: int, *, units: str | None = None) -> str:
-    """One category as printed: a heading, then its table, its printer plots, or why it has none."""
+def category_text(result: Result, category: int, *, units: str | None = None,
+                  printer_plots: str | None = None) -> str:
+    """One category as printed: a heading, then its table, its printer plots (``printer_plots``
+    if already drawn), or why it has none."""
     from mvma2d.plot.printer_plot import printer_plot_text
 
     heading = "\n".join(title_lines(result.deck) + [f"CATEGORY {category}: {categories.TITLES[category]}".upper()])
     if category == 45:
-        return heading + "\n\n" + printer_plot_text(result)
+        return heading + "\n\n" + (printer_plot_text(result) if printer_plots is None else printer_plots)
     reason = result.unavailable(category)
     if reason is not None:
         return heading + f"\n\n  nothing to show: {reason}\n"
@@ -55,6 +57,10 @@ def _text(table) -> str:
     return table.to_string(index=False, line_width=LINE_WIDTH, float_format=lambda x: f"{x:.6g}")
 
 
-def printout(result: Result, *, units: str | None = None) -> str:
-    """Every category of :func:`print_order`, each after a rule where the original began a page."""
-    return ("=" * LINE_WIDTH + "\n").join(category_text(result, n, units=units) for n in print_order(result))
+def printout(result: Result, *, units: str | None = None, printer_plots: str | None = None,
+             categories: list[int] | None = None) -> str:
+    """Every category of :func:`print_order` (or ``categories``), each after a rule where the
+    original began a page (category 45 from ``printer_plots`` when the caller has drawn them)."""
+    order = print_order(result) if categories is None else categories
+    return ("=" * LINE_WIDTH + "\n").join(category_text(result, n, units=units, printer_plots=printer_plots)
+                                          for n in order)

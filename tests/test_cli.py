@@ -16,13 +16,23 @@ def test_run_writes_tables_figures_summary_and_result(tmp_path, capsys):
     said = capsys.readouterr().out
     assert f"to {out}/" in said and "MVMA 2-D TUTORIAL EXAMPLE #1" in said
     names = sorted(p.name for p in out.iterdir())
-    for name in (MANIFEST, "01_vehicle_response.csv", "01_vehicle_response.png", "10_body_link_angles.csv",
-                 "10_body_link_angles.png", "46_head_center_of_gravity_motion.csv", "summary.txt", "result.npz"):
+    for name in (MANIFEST, "01_vehicle_response.csv", "10_body_link_angles.csv", "datapackage.json",
+                 "46_head_center_of_gravity_motion.csv", "summary.txt", "result.npz", "injury.png",
+                 "contact_forces.png", "leg_loads.png", "vehicle_motion.png", "stick_figures.png",
+                 "energy_account.png"):
         assert name in names
     assert sum(n.endswith(".csv") for n in names) > 20
     table = pd.read_csv(out / "01_vehicle_response.csv")
     assert len(table) == 41
-    assert (out / "01_vehicle_response.png").stat().st_size > 10_000
+    for sheet in ("injury.png", "contact_forces.png", "leg_loads.png", "vehicle_motion.png"):
+        assert (out / sheet).stat().st_size > 10_000
+
+
+def test_the_sheet_names_the_folder_check_knows_are_the_sheets_drawn():
+    from mvma2d.cli import SHEET_NAMES
+    from mvma2d.plot.sheets import SHEETS
+
+    assert SHEET_NAMES == tuple(name for name, _, _ in SHEETS)
 
 
 def test_run_again_replaces_its_own_files(tmp_path):
@@ -186,3 +196,23 @@ def test_run_that_stops_at_its_first_step_writes_what_it_can(tmp_path, capsys):
                               "45_printer_plots.txt", "datapackage.json", "energy_account.csv", "printout.txt", "result.npz",
                               "summary.txt"])
     assert "the run recorded nothing" in (out / "printout.txt").read_text()
+
+
+def test_run_without_figures_and_only_some_categories_writes_just_those(tmp_path, capsys):
+    out = tmp_path / "few"
+    assert main(["run", EXAMPLE_1, "--out", str(out), "--no-figures", "--only", "1,4,8-9"]) == 0
+    written = sorted(p.name for p in out.iterdir() if not p.name.startswith("."))
+    assert written == sorted(["01_vehicle_response.csv", "04_contact_forces_including_occupant_vehicle_occupant.csv",
+                              "08_unfiltered_severity_indices.csv", "09_filtered_severity_indices.csv",
+                              "datapackage.json", "energy_account.csv", "printout.txt", "result.npz", "summary.txt"])
+    printed = (out / "printout.txt").read_text()
+    assert "CATEGORY 4:" in printed and "CATEGORY 10:" not in printed
+
+
+def test_only_names_the_categories_it_cannot_read(capsys):
+    with pytest.raises(SystemExit):
+        main(["run", EXAMPLE_1, "--only", "1,x"])
+    assert "'x' is not a category number or range" in capsys.readouterr().err
+    with pytest.raises(SystemExit):
+        main(["run", EXAMPLE_1, "--only", "60"])
+    assert "the categories are 0 to 50" in capsys.readouterr().err

@@ -40,8 +40,9 @@ def plot_energy(result, *, units: str | None = None, figsize=(8, 6)):
     account = energy_account(result)
     factor, label = unit("energy", display_system(result.deck, units), result.gravity)
     t = account.time * 1e3
-    fig, (top, bottom) = plt.subplots(2, 1, figsize=figsize, sharex=True, height_ratios=(3, 1),
-                                      layout="constrained")
+    fig, (top, bottom) = plt.subplots(2, 1, figsize=figsize, sharex=True, height_ratios=(3, 1))
+    # a fixed layout: the constrained one measured every label again, a third of the figure's time
+    fig.subplots_adjust(left=0.1, right=0.97, top=0.9, bottom=0.09, hspace=0.08)
     top.plot(t, account.put_in / factor, color="black", lw=2, label="energy put in")
     net = account.relative_kinetic[0] + sum(account.sources.values())
     top.plot(t, net / factor, color="black", lw=1, ls="--", label="net work of the sources (the lines below add up to it)")

@@ -139,6 +139,7 @@ class _Frames:
         self.metres, self.label, _ = display_length_unit(result.deck)
         system = result.deck.controls.output_units or result.deck.controls.units
         self.newtons = units.to_si("force", system)
+        self.force_label = units.label("force", system)
         record = result.histories.get("applied")
         self.record = None if record is None or record.shape[1] == 0 else record
         self._geometries: dict[int, Geometry] = {}
@@ -209,8 +210,30 @@ def frame_sequence(result, times_ms, *, ncols=None, size=3.2, force_scale: float
         draw_posture(ax, f.geometry(row), arrows=f.arrows(row), force_scale=scale, label=f.label, limits=limits)
     for ax in axes.flat[n:]:
         ax.set_visible(False)
-    fig.tight_layout()
+    for ax in axes[:, 1:].flat:      # shared axes: the labels once, at the left and the bottom
+        ax.set_ylabel("")
+    for ax in axes[:-1].flat:
+        ax.set_xlabel("")
+    if scale > 0:
+        force_key(axes.flat[0], scale, f.force_label, limits)
+    # a fixed layout: tight_layout measured every label again, half the figure's time
+    fig.subplots_adjust(left=0.6 / (size * ncols), right=1 - 0.1 / (size * ncols), bottom=0.55 / (size * nrows),
+                        top=1 - 0.35 / (size * nrows), wspace=0.08, hspace=0.25)
     return fig
+
+
+def force_key(ax, scale: float, label: str, limits) -> None:
+    """An arrow of a round force in the lower left corner of ``ax``, labelled: the arrows' scale
+    (``scale`` [length per force unit])."""
+    width = limits[0][1] - limits[0][0]
+    target = 0.2 * width / scale                         # a force whose arrow is a fifth of the width
+    magnitude = 10 ** math.floor(math.log10(target))
+    force = max(m * magnitude for m in (1, 2, 5) if m * magnitude <= target)
+    x0 = limits[0][0] + 0.05 * width
+    z0 = limits[1][1] - 0.06 * (limits[1][1] - limits[1][0])     # z down: the bottom is the larger z
+    ax.annotate("", xy=(x0 + force * scale, z0), xytext=(x0, z0),
+                arrowprops={"arrowstyle": "->", "color": "tab:red", "lw": 1.5})
+    ax.text(x0, z0 - 0.03 * width, f"{force:g} {label}", color="tab:red", fontsize=7, va="bottom")
 
 
 def animate(result, times_ms=None, *, interval: float = 100.0, size: float = 5.0,

@@ -39,7 +39,6 @@ import math
 import warnings
 
 import numpy as np
-from scipy import ndimage, signal
 
 EXTENSIONS = ("polar", "mirror")
 
@@ -134,6 +133,9 @@ def martin_graham(x, dt, cutoff, termination, n_weights, extension="polar") -> n
     n = int(n_weights)
     pad = [(n, n)] + [(0, 0)] * (arr.ndim - 1)
     ext = np.pad(arr, pad, mode="reflect", reflect_type="odd" if extension == "polar" else "even")
+    # here, not at import: scipy's signal and ndimage take a second to import
+    from scipy import ndimage
+
     # direct summation (not FFT) so that polynomials the weights preserve come out to rounding
     return ndimage.correlate1d(ext, w, axis=0, mode="constant")[n:n + arr.shape[0]]
 
@@ -222,6 +224,8 @@ def cfc_filter(x, dt, cfc) -> np.ndarray:
     n = _pad_length(a)
     pad = [(n, n)] + [(0, 0)] * (arr.ndim - 1)
     y = np.pad(arr, pad, mode="reflect", reflect_type="odd")
+    from scipy import signal
+
     zi = signal.lfilter_zi(b, a).reshape((2,) + (1,) * (arr.ndim - 1))
     for _ in range(2):
         y = signal.lfilter(b, a, y, axis=0, zi=zi * y[0])[0][::-1]

@@ -153,7 +153,15 @@ class Result:
         reason = self.unavailable(n)
         if reason is not None:
             raise KeyError(f"category {n} ({categories.TITLES[n]}): {reason}")
-        table = BUILDERS[n](self, display_system(self.deck, units), every_step)
+        # a result does not change once simulated: each table is built once (the files, the
+        # printout and the figures of a run all ask for it) and handed out as a copy; the key
+        # holds the output cards and controls, which a report may change in place
+        key = (n, display_system(self.deck, units), bool(every_step), id(self.deck),
+               repr(self.deck.output), repr(self.deck.controls))
+        built = self.__dict__.setdefault("_tables", {})
+        if key not in built:
+            built[key] = BUILDERS[n](self, key[1], every_step)
+        table = built[key].copy()
         if index is None:
             return table
         if index != "time":
@@ -184,7 +192,7 @@ class Result:
         """
         return belt_forces(self, display_system(self.deck, units))
 
-    def to_csv(self, folder, *, units: str | None = None) -> list[Path]:
+    def to_csv(self, folder, *, units: str | None = None, categories=None) -> list[Path]:
         """Write every available category, the belt pages and the energy account as plain CSV into
         ``folder`` (one header row, names with their units), with ``datapackage.json`` describing
         them (:mod:`mvma2d.results.tables`); returns the paths. ``pandas.read_csv`` reads each back,
@@ -194,8 +202,10 @@ class Result:
         ----------
         units : {None, 'english', 'metric', 'si'}
             None takes the deck's output unit system.
+        categories : collection of int, optional
+            Only these categories' tables (the energy account always).
         """
-        return write_tables(self, folder, units=units)
+        return write_tables(self, folder, units=units, categories_wanted=categories)
 
     def save(self, path) -> Path:
         """Save to a ``.npz`` file that :func:`load_result` reads back."""

@@ -41,9 +41,10 @@ def field_schema(table: pd.DataFrame) -> list[dict]:
     return fields
 
 
-def write_tables(result, folder, *, units: str | None = None) -> list[Path]:
-    """Write every available category, the belt pages and the energy account as plain CSV into
-    ``folder``, and ``datapackage.json`` describing them; returns the paths (the package last)."""
+def write_tables(result, folder, *, units: str | None = None, categories_wanted=None) -> list[Path]:
+    """Write every available category (of ``categories_wanted``, if given), the belt pages (with
+    category 4) and the energy account as plain CSV into ``folder``, and ``datapackage.json``
+    describing them; returns the paths (the package last)."""
     from mvma2d.results.belts import CSV_NAME as BELTS_CSV
 
     folder = Path(folder)
@@ -52,8 +53,9 @@ def write_tables(result, folder, *, units: str | None = None) -> list[Path]:
     step_ms = float(result.deck.controls.integration_step)
     sampling = {"integration step [ms]": step_ms, "output step [ms]": step_ms * result.output_every}
     tables = [(f"{categories.slug(n)}.csv", n, f"category {n}: {categories.TITLES[n]}",
-               lambda n=n: result.table(n, units=units)) for n in result.categories]
-    if result.model.belts.active and 4 in result.categories:
+               lambda n=n: result.table(n, units=units)) for n in result.categories
+              if categories_wanted is None or n in categories_wanted]
+    if result.model.belts.active and 4 in result.categories and (categories_wanted is None or 4 in categories_wanted):
         tables.append((BELTS_CSV, 4, f"category 4: {categories.TITLES[4]}: the belt pages",
                        lambda: result.belts(units=units)))
     tables.append(("energy_account.csv", None, "energy account", lambda: result.energy(units=units)))

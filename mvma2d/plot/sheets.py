@@ -1,0 +1,206 @@
+"""The figures a crash engineer looks at first, one sheet per topic: injury (head, chest and pelvis
+accelerations with the HIC windows), contact forces, leg loads and the vehicle's motion.
+
+Each sheet is a plain ``matplotlib.figure.Figure`` (no pyplot state, a fixed layout: drawing it
+costs one pass) in the deck's output units. :data:`SHEETS` lists them with the file name
+``mvma2d run`` writes and the test of whether a run has what a sheet draws.
+"""
+
+from __future__ import annotations
+
+import textwrap
+
+import numpy as np
+from matplotlib.figure import Figure
+
+from mvma2d.post import reference
+from mvma2d.results.format import display_system, title_lines, unit
+
+#: one colour per body site, the same on every sheet
+SITE_COLOURS = {"head": "tab:blue", "chest": "tab:orange", "pelvis": "tab:green"}
+
+
+def _heading(result, what: str) -> str:
+    return f"{what}\n{textwrap.shorten(' / '.join(title_lines(result.deck)), 110)}"
+
+
+def _sheet(rows: int, *, width: float = 10.0, height: float = 2.6, heading: str) -> tuple[Figure, list]:
+    fig = Figure(figsize=(width, 0.9 + height * rows))
+    axes = fig.subplots(rows, 1, sharex=True, squeeze=False)[:, 0]
+    fig.subplots_adjust(left=0.09, right=0.76, top=1 - 0.75 / (0.9 + height * rows),
+                        bottom=0.55 / (0.9 + height * rows), hspace=0.18)
+    fig.suptitle(heading, fontsize=10)
+    for ax in axes:
+        ax.grid(alpha=0.3)
+    axes[-1].set_xlabel("time [ms]")
+    return fig, list(axes)
+
+
+def _legend(ax) -> None:
+    ax.legend(fontsize=7.5, loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0, frameon=False)
+
+
+def _severity(result, category: int) -> dict[str, tuple[float, float, float]]:
+    if category not in result.categories:
+        return {}
+    t = result.table(category)
+    return {m: (v, t1, t2) for m, v, t1, t2 in t.itertuples(index=False)}
+
+
+def injury_sheet(result, *, units: str | None = None) -> Figure:
+    """Head, chest and pelvis resultant accelerations at every integration step, unfiltered and
+    through card 1004's filter where it has an effect; on the head, HIC's interval shaded and
+    the HIC15 and HIC36 windows marked (category 8's values and intervals); on the chest, its 3 ms
+    clip level; the reference values of :mod:`mvma2d.post.reference` drawn as reference."""
+    from mvma2d.results.accelerations import (
+        body_axis_accelerations,
+        filter_settings,
+        filtered_body_axis_accelerations,
+    )
+
+    system = display_system(result.deck, units)
+    factor, label = unit("acceleration", system, result.gravity)
+    t = result.step_time * 1e3
+    raw = body_axis_accelerations(result)
+    filtering = 7 in result.categories and filter_settings(result) is not None
+    filtered = filtered_body_axis_accelerations(result) if filtering else None
+    step = result.deck.controls.integration_step
+    note = (f"filtered: card 1004, cut-off {result.deck.output.cutoff_frequency:g} Hz" if filtering else
+            "no filter with an effect at this step" if 7 in result.categories else "no filter (card 1004)")
+    fig, axes = _sheet(3, heading=_heading(result, f"Injury: resultant accelerations at every {step:g} ms step; {note}"))
+    severity = _severity(result, 8)
+    for ax, site in zip(axes, ("head", "chest", "pelvis")):
+        colour = SITE_COLOURS[site]
+        ax.plot(t, raw[site][:, 2] / factor, color=colour, lw=1.3, label=f"{site}, unfiltered")
+        if filtered is not None:
+            ax.plot(t, filtered[site][:, 2] / factor, color="black", lw=0.9, label=f"{site}, filtered")
+        ax.set_ylabel(f"{site} [{label}]")
+    head, chest = axes[0], axes[1]
+    top = np.nanmax(raw["head"][:, 2] / factor, initial=1.0)
+    for k, (measure, hatch_colour) in enumerate((("head HIC", "tab:red"), ("head HIC15", "tab:purple"),
+                                                ("head HIC36", "tab:brown"))):
+        value, t1, t2 = severity.get(measure, (np.nan,) * 3)
+        if not np.isfinite(value):
+            continue
+        name = measure.split()[1]
+        if k == 0:
+            head.axvspan(t1, t2, color=hatch_colour, alpha=0.15, lw=0, label=f"{name} {value:.0f}: {t1:g}-{t2:g} ms")
+        else:
+            y = top * (1.04 + 0.07 * k)
+            head.plot([t1, t2], [y, y], color=hatch_colour, lw=3, solid_capstyle="butt",
+                      label=f"{name} {value:.0f}: {t1:g}-{t2:g} ms")
+    head.set_ylim(0, top * 1.3)
+    head.plot([], [], " ", label=f"reference: HIC15 {reference.HIC15.value:.0f}")
+    clip = severity.get("chest 3 ms clip [g]", (np.nan,))[0]
+    if np.isfinite(clip):
+        level = clip * result.gravity / factor
+        chest.axhline(level, color="tab:red", ls="--", lw=1, label=f"3 ms clip {level:.1f} {label}")
+    limit = reference.CHEST_3MS.value * result.gravity / factor
+    chest.axhline(limit, color="gray", ls=":", lw=1.2, label=f"reference: 3 ms clip {limit:.0f} {label}")
+    for ax in axes:
+        _legend(ax)
+    fig.text(0.01, 0.005, f"reference values: {reference.SOURCE}", fontsize=7, color="gray")
+    return fig
+
+
+def contact_sheet(result, *, units: str | None = None, most: int = 10) -> Figure:
+    """Each interaction's normal force against time (category 4 pivoted: one line per contact that
+    touched, the ``most`` largest by peak), at the output times, and their tangential forces."""
+    from mvma2d.core import layout as L
+
+    factor, label = unit("force", display_system(result.deck, units), result.gravity)
+    names = result.model.contacts.interaction_names()
+    record = result.histories["contacts"][:len(result.time)]
+    normal, tangential = record[..., L.CO_NORMAL], record[..., L.CO_TANGENTIAL]
+    peaks = np.nanmax(np.abs(np.nan_to_num(normal)), axis=0, initial=0.0) if len(names) else np.zeros(0)
+    order = [k for k in np.argsort(-peaks) if peaks[k] > 0][:most]
+    output = result.deck.controls.output_step
+    fig, (top, bottom) = _sheet(2, height=3.2, heading=_heading(
+        result, f"Contact forces by interaction (category 4), every {output:g} ms output step"))
+    t = result.time * 1e3
+    for k in order:
+        ellipse, against, segment = names[k]
+        where = f"{against} / {segment}" if segment and segment != against else against
+        line, = top.plot(t, np.nan_to_num(normal[:, k]) / factor, lw=1.4,
+                         label=textwrap.shorten(f"{ellipse} on {where}", 34, placeholder="..."))
+        bottom.plot(t, np.nan_to_num(tangential[:, k]) / factor, lw=1.2, color=line.get_color())
+    if not order:
+        top.text(0.5, 0.5, "no contact touched", transform=top.transAxes, ha="center")
+    top.set_ylabel(f"normal force [{label}]")
+    bottom.set_ylabel(f"tangential force [{label}]")
+    if order:
+        _legend(top)
+    left = len([k for k in range(len(names)) if peaks[k] > 0]) - len(order)
+    if left > 0:
+        top.text(1.01, 0.0, f"and {left} smaller", transform=top.transAxes, fontsize=7.5, va="bottom")
+    return fig
+
+
+def leg_sheet(result, *, units: str | None = None) -> Figure:
+    """Femur and tibia axial and shear loads at the card 1003 sensor (category 40), per leg: the
+    planar model's one leg carries both, so each leg's load is half of it
+    (:data:`mvma2d.post.reference.LEG_SHARE`); the femur's reference value per leg."""
+    t40 = result.table(40, units=units)
+    t = t40["time [ms]"]
+    factor, label = unit("force", display_system(result.deck, units), result.gravity)
+    share = reference.LEG_SHARE
+    fig, (femur, tibia) = _sheet(2, height=3.0, heading=_heading(
+        result, f"Leg loads per leg ({share:g} of the planar model's both legs), category 40, "
+                f"every {result.deck.controls.output_step:g} ms output step"))
+    for ax, bone in ((femur, "femur"), (tibia, "tibia")):
+        for what, style in (("axial", "-"), ("shear", "--")):
+            column = f"{bone} {what} load [{label}]"
+            ax.plot(t, share * t40[column], ls=style, lw=1.4, label=f"{what} (compression +)" if what == "axial"
+                    else what)
+        ax.set_ylabel(f"{bone} load per leg [{label}]")
+    limit = reference.FEMUR_PER_LEG.value / factor
+    femur.axhline(limit, color="gray", ls=":", lw=1.2, label=f"reference: {limit:.0f} {label} compression")
+    for ax in (femur, tibia):
+        _legend(ax)
+    fig.text(0.01, 0.005, f"reference value: {reference.SOURCE}", fontsize=7, color="gray")
+    return fig
+
+
+#: velocity labels the tables use, in m/s, to draw every velocity in one unit
+_VELOCITY = {"mph": 0.44704, "km/h": 1 / 3.6, "ft/s": 0.3048, "in/s": 0.0254, "m/s": 1.0, "cm/s": 0.01}
+
+
+def vehicle_sheet(result, *, units: str | None = None) -> Figure:
+    """The vehicle's motion at every integration step (category 1), only the channels that are
+    not zero throughout, velocities in one unit (the horizontal velocity's)."""
+    table = result.table(1, units=units, every_step=True)
+    t = table["time [ms]"]
+    channels = [c for c in table.columns[1:] if np.nanmax(np.abs(table[c].to_numpy(dtype=float)), initial=0.0) > 0]
+    groups = {"displacement": [], "velocity": [], "acceleration": [], "angle": []}
+    for c in channels:
+        kind = next((k for k in ("displacement", "velocity", "acceleration") if f" {k} [" in c), "angle")
+        groups[kind].append(c)
+    groups = {k: v for k, v in groups.items() if v}
+    fig, axes = _sheet(max(len(groups), 1), height=2.2, heading=_heading(
+        result, f"Vehicle motion (category 1), every {result.deck.controls.integration_step:g} ms step; "
+                f"channels zero throughout left out"))
+    speed = next((c.split("[")[1].rstrip("]") for c in groups.get("velocity", [])
+                  if c.split("[")[1].rstrip("]") in _VELOCITY), None)
+    for ax, (kind, columns) in zip(axes, groups.items()):
+        for c in columns:
+            name, unit_label = c.rsplit(" [", 1)
+            unit_label = unit_label.rstrip("]")
+            values = table[c].to_numpy(dtype=float)
+            if kind == "velocity" and speed and unit_label in _VELOCITY:
+                values = values * _VELOCITY[unit_label] / _VELOCITY[speed]
+                unit_label = speed
+            ax.plot(t, values, lw=1.4, label=f"{name} [{unit_label}]")
+        ax.set_ylabel(kind)
+        _legend(ax)
+    if not groups:
+        axes[0].text(0.5, 0.5, "the vehicle does not move", transform=axes[0].transAxes, ha="center")
+    return fig
+
+
+#: (file name, sheet, whether a result has what it draws)
+SHEETS = (
+    ("injury.png", injury_sheet, lambda r: 8 in r.categories and len(r.time) > 1),
+    ("contact_forces.png", contact_sheet, lambda r: 4 in r.categories and len(r.time) > 1),
+    ("leg_loads.png", leg_sheet, lambda r: 40 in r.categories and len(r.time) > 1),
+    ("vehicle_motion.png", vehicle_sheet, lambda r: 1 in r.categories and len(r.time) > 1),
+)

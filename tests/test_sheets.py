@@ -1,0 +1,70 @@
+"""The topic sheets of mvma2d run (mvma2d.plot.sheets): what each draws is the run's own numbers."""
+
+import warnings
+
+import numpy as np
+import pytest
+
+import mvma2d
+from mvma2d.plot.sheets import contact_sheet, injury_sheet, leg_sheet, vehicle_sheet
+from tests.conftest import DECKS
+
+
+@pytest.fixture(scope="module")
+def example_1():
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", mvma2d.DeckWarning)
+        return mvma2d.simulate(mvma2d.load_deck(DECKS / "tutorial_example_1.dat"))
+
+
+def test_the_injury_sheet_shades_the_interval_hic_reports(example_1):
+    severity = example_1.table(8).set_index("measure")
+    head = injury_sheet(example_1).axes[0]
+    (span,) = [p for p in head.patches if p.get_label().startswith("HIC ")]
+    xs = (span.get_x(), span.get_x() + span.get_width())      # axvspan: a Rectangle in data x
+    assert xs == pytest.approx(tuple(severity.loc["head HIC", ["t1 [ms]", "t2 [ms]"]]))
+    for name in ("HIC15", "HIC36"):
+        (bar,) = [line for line in head.lines if line.get_label().startswith(name)]
+        assert tuple(bar.get_xdata()) == pytest.approx(tuple(severity.loc[f"head {name}", ["t1 [ms]", "t2 [ms]"]]))
+        assert f"{severity.loc[f'head {name}', 'value']:.0f}" in bar.get_label()
+    # every integration step, the resultant as category 6 gives it
+    curve = head.lines[0]
+    every = example_1.table(6, every_step=True)
+    assert len(curve.get_xdata()) == len(example_1.step_time)
+    np.testing.assert_allclose(curve.get_ydata(), every["head resultant acceleration [g]"], rtol=1e-12, atol=1e-9)
+
+
+def test_the_injury_sheet_says_when_the_filter_has_no_effect(example_1):
+    # Example 1's 500 Hz cut-off is the Nyquist frequency of its 1 ms step
+    assert "no filter with an effect at this step" in injury_sheet(example_1)._suptitle.get_text()
+
+
+def test_the_contact_sheet_draws_each_touching_interaction_at_its_peak(example_1):
+    from mvma2d.results.interior import peak_normal_forces
+
+    peaks = peak_normal_forces(example_1)
+    top = contact_sheet(example_1).axes[0]
+    assert len(top.lines) == min(10, len(peaks))
+    drawn = sorted((float(np.max(line.get_ydata())) for line in top.lines), reverse=True)
+    largest = sorted((f / 4.4482216152605 for f, _ in peaks.values()), reverse=True)[:10]
+    np.testing.assert_allclose(drawn, largest, rtol=1e-9)
+
+
+def test_the_leg_sheet_gives_each_leg_half_the_planar_load(example_1):
+    femur = leg_sheet(example_1).axes[0]
+    axial = example_1.table(40)["femur axial load [lb]"]
+    np.testing.assert_allclose(femur.lines[0].get_ydata(), 0.5 * axial)
+    assert any("reference" in line.get_label() for line in femur.lines)
+
+
+def test_the_vehicle_sheet_leaves_out_channels_that_stay_zero(example_1):
+    fig = vehicle_sheet(example_1)
+    labels = [line.get_label() for ax in fig.axes for line in ax.lines]
+    assert labels == ["horizontal displacement [in]", "horizontal velocity [mph]", "horizontal acceleration [g]"]
+
+
+def test_the_stick_figures_carry_a_force_scale(example_1):
+    from mvma2d.plot.stick import frame_sequence
+
+    fig = frame_sequence(example_1, [0.0, 100.0])
+    assert any(t.get_text().endswith(" lb") for t in fig.axes[0].texts)
