@@ -247,7 +247,6 @@ def belt_peaks(result) -> str:
 
 
 def summary(result, deck_path) -> str:
-    from mvma2d.results import categories
     from mvma2d.results.format import title_lines
 
     lines = [f"mvma2d run of {deck_path}", *title_lines(result.deck)]
@@ -275,34 +274,77 @@ def summary(result, deck_path) -> str:
         peaks = peak_normal_forces(result)
         if peaks:
             factor, label = unit("force", display_system(result.deck, None), result.gravity)
-            lines.append(f"contacts ({label} peak normal force, at ms):")
+            lines.append("contacts, peak normal force:")
             for (ellipse, against, segment), (force, time) in sorted(peaks.items(), key=lambda p: -p[1][0]):
                 where = f"{against} / {segment}" if segment else against
-                lines.append(f"  {ellipse} on {where}: {force / factor:.0f} at {time * 1e3:g}")
-    lines.append("categories: " + ", ".join(f"{n} {categories.TITLES[n]}" for n in result.categories))
-    severity = result.table(8).set_index("measure") if 8 in result.categories else None
-    if severity is not None and len(severity):
-        t = severity
-        hic = t.loc["head HIC"]
-        lines.append(f"injury measures (unfiltered, category 8): head HIC {hic['value']:.0f} "
-                     f"({hic['t1 [ms]']:g}-{hic['t2 [ms]']:g} ms), HIC15 {t.loc['head HIC15', 'value']:.0f}, "
-                     f"head SI {t.loc['head severity index', 'value']:.0f}, chest SI "
-                     f"{t.loc['chest resultant severity index', 'value']:.0f}, chest 3 ms "
-                     f"{t.loc['chest 3 ms clip [g]', 'value']:.1f} g")
-    if 40 in result.categories:
-        t = result.table(40)
-        load = next(c for c in t.columns if c.startswith("femur axial load"))
-        k = int(t[load].to_numpy().argmax())
-        lines.append(f"femur load (category 40, both legs, at the card 1003 sensor): peak axial compression "
-                     f"{t[load].iloc[k]:.0f} {load.split('[')[1].rstrip(']')} at {t['time [ms]'].iloc[k]:g} ms")
+                lines.append(f"  {ellipse} on {where}: {force / factor:.0f} {label} at {time * 1e3:g} ms")
+    lines += injury_lines(result)
     if 1 in result.categories:
         from mvma2d.results.vehicle import crash_pulse
 
         p = crash_pulse(result)
-        lines.append(f"crash pulse (slide 13-6 terms): impact velocity {p['impact velocity']:.1f}, "
-                     f"delta-V {p['delta-V']:.1f} {p['velocity unit']}, peak {p['peak acceleration']:.1f} g "
-                     f"at {p['peak time']:g} ms, crush {p['crush']:.1f} {p['length unit']}")
+        lines.append(f"crash pulse (slide 13-6 terms): impact velocity {p['impact velocity']:.1f} "
+                     f"{p['velocity unit']}, delta-V {p['delta-V']:.1f} {p['velocity unit']}, peak "
+                     f"{p['peak acceleration']:.1f} g at {p['peak time']:g} ms, crush {p['crush']:.1f} {p['length unit']}")
+    lines.append(f"categories with tables: {number_ranges(result.categories)} (titles in printout.txt and "
+                 "datapackage.json)")
     return "\n".join(lines) + "\n"
+
+
+def number_ranges(numbers) -> str:
+    """``0-17, 21-32, 40`` for sorted integers."""
+    runs: list[list[int]] = []
+    for n in sorted(numbers):
+        if runs and n == runs[-1][1] + 1:
+            runs[-1][1] = n
+        else:
+            runs.append([n, n])
+    return ", ".join(f"{a}-{b}" if b > a else f"{a}" for a, b in runs)
+
+
+def injury_lines(result) -> list[str]:
+    """The summary's injury measures with their units and intervals, each beside its reference
+    value (labelled as reference), the femur load per leg, and a notice when card 1004's filter
+    cannot act at the run's step."""
+    from mvma2d.post import reference
+    from mvma2d.results.format import display_system, unit
+
+    lines = []
+    if 7 in result.categories:
+        from mvma2d.results.accelerations import filter_settings
+
+        if filter_settings(result) is None:
+            nyquist = 0.5 / (result.deck.controls.integration_step * 1e-3)
+            lines.append(f"filter: card 1004's cut-off {result.deck.output.cutoff_frequency:g} Hz is at or above the "
+                         f"{nyquist:g} Hz Nyquist frequency of the {result.deck.controls.integration_step:g} ms step, so "
+                         "it has no effect: categories 7 and 9 equal 6 and 8")
+    severity = result.table(8).set_index("measure") if 8 in result.categories else None
+    if severity is not None and len(severity):
+        t = severity
+
+        def window(name):
+            return f"{t.loc[name, 't1 [ms]']:g}-{t.loc[name, 't2 [ms]']:g} ms"
+
+        lines.append(f"injury measures (unfiltered, category 8): head HIC {t.loc['head HIC', 'value']:.0f} "
+                     f"({window('head HIC')}), HIC15 {t.loc['head HIC15', 'value']:.0f} ({window('head HIC15')}; "
+                     f"reference {reference.HIC15.value:.0f}), HIC36 {t.loc['head HIC36', 'value']:.0f} "
+                     f"({window('head HIC36')}), head SI {t.loc['head severity index', 'value']:.0f}, chest SI "
+                     f"{t.loc['chest resultant severity index', 'value']:.0f}, chest 3 ms clip "
+                     f"{t.loc['chest 3 ms clip [g]', 'value']:.1f} g (reference {reference.CHEST_3MS.value:.0f} g)")
+    if 40 in result.categories:
+        t = result.table(40)
+        load = next(c for c in t.columns if c.startswith("femur axial load"))
+        label = load.split("[")[1].rstrip("]")
+        factor = unit("force", display_system(result.deck, None), result.gravity)[0]
+        k = int(t[load].to_numpy().argmax())
+        peak = t[load].iloc[k]
+        lines.append(f"femur load (category 40, at the card 1003 sensor): peak axial compression {peak:.0f} {label} "
+                     f"at {t['time [ms]'].iloc[k]:g} ms for both legs, the planar model's one leg; per leg "
+                     f"{reference.LEG_SHARE * peak:.0f} {label}, half, the legs taken as symmetric (reference "
+                     f"{reference.FEMUR_PER_LEG.value / factor:.0f} {label} per femur)")
+    if len(lines) > (1 if lines and lines[0].startswith("filter") else 0):
+        lines.append(f"reference values: {reference.SOURCE}; for reading the measures, not a rating of the model")
+    return lines
 
 
 def _read_text(path: Path) -> str | None:

@@ -1,5 +1,7 @@
 """The command line: run, check, echo, convert; and the safety of the results folder."""
 
+import re
+
 import pandas as pd
 import pytest
 
@@ -216,3 +218,17 @@ def test_only_names_the_categories_it_cannot_read(capsys):
     with pytest.raises(SystemExit):
         main(["run", EXAMPLE_1, "--only", "60"])
     assert "the categories are 0 to 50" in capsys.readouterr().err
+
+
+def test_the_summary_gives_units_references_the_leg_share_and_the_idle_filter(tmp_path, capsys):
+    assert main(["run", EXAMPLE_1, "--out", str(tmp_path / "s"), "--no-figures"]) == 0
+    said = capsys.readouterr().out
+    assert "HIC15 2182 (103-112 ms; reference 700)" in said
+    assert "chest 3 ms clip 73.5 g (reference 60 g)" in said
+    femur = next(line for line in said.splitlines() if line.startswith("femur load"))
+    both, per_leg = (float(v) for v in re.findall(r"(?:compression|per leg) (\d+) lb", femur))
+    assert per_leg == pytest.approx(both / 2, abs=0.5) and "reference 2248 lb per femur" in femur
+    assert "500 Hz is at or above the 500 Hz Nyquist frequency of the 1 ms step" in said
+    assert "reference values: FMVSS No. 208" in said
+    assert "categories with tables: 0-17, 21-32, 37-40, 46-50" in said
+    assert "impact velocity 30.0 mph" in said
