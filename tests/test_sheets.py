@@ -68,3 +68,33 @@ def test_the_stick_figures_carry_a_force_scale(example_1):
 
     fig = frame_sequence(example_1, [0.0, 100.0])
     assert any(t.get_text().endswith(" lb") for t in fig.axes[0].texts)
+
+
+def test_plot_category_draws_a_long_table_as_one_line_per_contact(example_1):
+    from mvma2d.plot.histories import plot_category
+    from mvma2d.results.interior import peak_normal_forces
+
+    fig = plot_category(example_1, 4, columns=["normal force [lb]"])
+    (ax,) = [a for a in fig.axes if a.get_visible()]
+    assert len(ax.lines) == min(10, len(peak_normal_forces(example_1)))
+    times = example_1.table(4)["time [ms]"].unique()
+    assert all(len(line.get_xdata()) == len(times) for line in ax.lines)      # no zig-zag across contacts
+    assert "HEAD / INSTRUMENT PANEL / MID IP" in [line.get_label() for line in ax.lines]
+
+
+def test_plot_category_draws_a_table_of_measures_as_bars(example_1):
+    from mvma2d.plot.histories import plot_category
+
+    fig = plot_category(example_1, 8)
+    (ax,) = fig.axes
+    table = example_1.table(8)
+    assert [t.get_text() for t in ax.get_yticklabels()] == table["measure"].tolist()
+    assert [round(b.get_width(), 6) for b in ax.patches] == [round(v, 6) for v in table["value"]]
+
+
+def test_plot_category_never_draws_text_columns(example_1):
+    from mvma2d.plot.histories import plot_category
+
+    fig = plot_category(example_1, 4)
+    titles = [a.get_title() for a in fig.axes if a.get_visible()]
+    assert "ellipse" not in titles and "state" not in titles and "normal force [lb]" in titles

@@ -219,9 +219,29 @@ def main(baseline: str | None = None):
         compare_with(baseline)
     with tempfile.TemporaryDirectory() as cache:
         cold = cli_run(cache)
-        warm = cli_run(cache)
-    print(f"mvma2d run of Example 1 in a new process (all 51 files): empty numba cache {cold:6.2f} s, "
-          f"warm cache {warm:6.2f} s")
+        warm = min(cli_run(cache) for _ in range(3))
+    print(f"mvma2d run of Example 1 in a new process (every file): empty numba cache {cold:6.2f} s, "
+          f"warm cache {warm:6.2f} s (best of 3)")
+    print(f"mvma2d run of Example 1 in a warm process (simulate and every file): {run_in_process():6.2f} s "
+          f"(best of 3)")
+
+
+def run_in_process(repeat: int = 3) -> float:
+    """Seconds for ``mvma2d run`` of Example 1 called in this process after a first call (imports,
+    kernels and fonts loaded): the simulation and every output file."""
+    import contextlib
+    import io
+
+    from mvma2d.cli import main as cli
+
+    times = []
+    with tempfile.TemporaryDirectory() as out, contextlib.redirect_stdout(io.StringIO()), \
+            contextlib.redirect_stderr(io.StringIO()):
+        for _ in range(repeat + 1):
+            start = time.perf_counter()
+            cli(["run", str(EXAMPLE_1), "--out", out + "/ex1", "--force"])
+            times.append(time.perf_counter() - start)
+    return min(times[1:])
 
 
 if __name__ == "__main__":
