@@ -69,7 +69,8 @@ def cmd_run(args) -> int:
             bar.close()
     if result is None:
         return 1
-    code = write_outputs(result, out, args.force, args.deck, args.gif, figures=args.figures, only=args.only)
+    code = write_outputs(result, out, args.force, args.deck, args.gif, figures=args.figures, only=args.only,
+                         isomme=args.isomme)
     return INTERRUPTED if interrupted else code
 
 
@@ -83,9 +84,11 @@ FIXED_NAMES = ("energy_account.csv", "datapackage.json", "printout.txt", "summar
 #: the figures of the run besides the sheets, and its printer plots
 FIGURE_NAMES = ("energy_account.png", "stick_figures.png")
 PRINTER_PLOTS = "45_printer_plots.txt"
+#: --isomme: the run as an ISO-MME test, zipped (one file, as tests are exchanged)
+ISOMME_ZIP = "isomme.zip"
 
 
-def output_names(result, gif: bool, figures: bool = True, only=None) -> list[str]:
+def output_names(result, gif: bool, figures: bool = True, only=None, isomme: bool = False) -> list[str]:
     """The files a run writes for this result (no figures of the run when it recorded nothing;
     none with ``figures`` False; only the tables of the categories in ``only`` when given)."""
     from mvma2d.plot.sheets import SHEETS
@@ -96,14 +99,14 @@ def output_names(result, gif: bool, figures: bool = True, only=None) -> list[str
     names = _names(available, gif and figures, belts, sheets, figures, only is None or 45 in only)
     if len(result.time) == 0:
         names = [n for n in names if n not in RECORD_FIGURES]
-    return names
+    return names + [ISOMME_ZIP] * isomme
 
 
 def possible_names(gif: bool) -> list[str]:
     """Every file a run may write, whatever its categories: what the folder is checked for before a run."""
     from mvma2d.results import categories
 
-    return _names(categories.TITLES, gif, True, SHEET_NAMES, True, True)
+    return _names(categories.TITLES, gif, True, SHEET_NAMES, True, True) + [ISOMME_ZIP]
 
 
 def _names(available, gif: bool, belts: bool, sheets, figures: bool, printer_plots: bool) -> list[str]:
@@ -117,17 +120,20 @@ def _names(available, gif: bool, belts: bool, sheets, figures: bool, printer_plo
 
 
 def write_outputs(result, out: Path, force: bool, source, gif: bool = False, *, figures: bool = True,
-                  only=None) -> int:
+                  only=None, isomme: bool = False) -> int:
     """Every output of a result into ``out``: CSV tables, figures, printer plots, printout, summary,
     the result, and with ``gif`` an animation; no figures with ``figures`` False, and only the
-    tables (and printout pages) of the categories in ``only`` when given. Written into a staging
-    folder and moved into place when all are written (``mvma2d.output_folder``)."""
+    tables (and printout pages) of the categories in ``only`` when given; with ``isomme`` the run
+    as a zipped ISO-MME test. Written into a staging folder and moved into place when all are
+    written (``mvma2d.output_folder``)."""
     from mvma2d.output_folder import FolderError, staged
 
-    names = output_names(result, gif, figures, only)
+    names = output_names(result, gif, figures, only, isomme)
     try:
         with staged(out, names, force) as staging:
             _write_files(result, staging, source, gif and figures, figures, only)
+            if isomme:
+                _write_isomme(result, staging / ISOMME_ZIP, source)
     except FolderError as exc:
         print(exc, file=sys.stderr)
         return 1
@@ -156,6 +162,18 @@ def _write_files(result, folder: Path, source, gif: bool, figures: bool = True, 
     (folder / "printout.txt").write_text(printout(result, printer_plots=plots, categories=order), encoding="utf-8")
     result.save(folder / "result.npz")
     (folder / "summary.txt").write_text(summary(result, source), encoding="utf-8")
+
+
+def _write_isomme(result, path: Path, source) -> None:
+    """The run as an ISO-MME test named after its deck, zipped into ``path``."""
+    import re
+    import shutil
+    import tempfile
+
+    test = re.sub(r"[^A-Za-z0-9_-]", "_", Path(str(source)).stem) or "mvma2d"
+    with tempfile.TemporaryDirectory() as scratch:
+        result.to_isomme(scratch, test=test)
+        shutil.make_archive(str(path.with_suffix("")), "zip", scratch)
 
 
 def _draw_figures(result, folder: Path, gif: bool) -> None:
@@ -233,7 +251,8 @@ def cmd_report(args) -> int:
         result.deck = deck
         source = f"{args.result} with {path}"
     out = Path(args.out) if args.out else Path("results") / (Path(args.result).stem + "_report")
-    return write_outputs(result, out, args.force, source, args.gif, figures=args.figures, only=args.only)
+    return write_outputs(result, out, args.force, source, args.gif, figures=args.figures, only=args.only,
+                         isomme=args.isomme)
 
 
 def belt_peaks(result) -> str:
@@ -512,6 +531,9 @@ def _output_options(p) -> None:
     p.add_argument("--only", type=categories_list, metavar="CATEGORIES",
                    help="tables and printout pages of these categories only, e.g. 1,4,6-9 "
                         "(the energy account, summary and result always)")
+    p.add_argument("--isomme", action="store_true",
+                   help="also write isomme.zip: the run as an ISO-MME (ISO/TS 13499) test, SI channels with "
+                        "ISO channel codes")
 
 
 def main(argv=None) -> int:

@@ -232,3 +232,18 @@ def test_the_summary_gives_units_references_the_leg_share_and_the_idle_filter(tm
     assert "reference values: FMVSS No. 208" in said
     assert "categories with tables: 0-17, 21-32, 37-40, 46-50" in said
     assert "impact velocity 30.0 mph" in said
+
+
+def test_run_writes_the_iso_mme_test_zipped_when_asked(tmp_path):
+    import zipfile
+
+    from mvma2d.io.isomme import read_isomme
+
+    out = tmp_path / "iso"
+    assert main(["run", EXAMPLE_1, "--out", str(out), "--no-figures", "--isomme"]) == 0
+    with zipfile.ZipFile(out / "isomme.zip") as archive:
+        names = archive.namelist()
+        archive.extractall(tmp_path / "unzipped")
+    assert "tutorial_example_1/tutorial_example_1.mme" in names
+    header, channels = read_isomme(tmp_path / "unzipped" / "tutorial_example_1")
+    assert header["Title"] == "MVMA 2-D TUTORIAL EXAMPLE #1" and len(channels) > 10

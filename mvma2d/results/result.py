@@ -207,6 +207,14 @@ class Result:
         """
         return write_tables(self, folder, units=units, categories_wanted=categories)
 
+    def to_isomme(self, folder, *, test: str = "mvma2d") -> Path:
+        """Write the run as an ISO-MME (ISO/TS 13499) test ``folder/test``: the ``.mme`` header and
+        one channel file per signal with its channel code (:mod:`mvma2d.results.isomme` lists
+        them); refused if the folder exists. Returns its path."""
+        from mvma2d.results.isomme import to_isomme
+
+        return to_isomme(self, folder, test)
+
     def save(self, path) -> Path:
         """Save to a ``.npz`` file that :func:`load_result` reads back."""
         path = Path(path)
