@@ -1,4 +1,4 @@
-"""Command line: ``mvma2d run | report | check | echo | convert | sweep``."""
+"""Command line: ``mvma2d run | report | compare | check | echo | convert | sweep``."""
 
 from __future__ import annotations
 
@@ -377,6 +377,42 @@ def _read_text(path: Path) -> str | None:
         return None
 
 
+def cmd_compare(args) -> int:
+    """Channels of saved runs (and a test) overlaid and rated (ISO/TS 18571) against the reference:
+    the test when given, else the first run."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    from mvma2d import DeckError
+    from mvma2d.compare import compare
+
+    sources = ([args.test] if args.test else []) + list(args.results)
+    labels = (["test"] if args.test else []) + [str(Path(r).parent.name or r) for r in args.results]
+    if len(sources) < 2:
+        print("compare needs two runs, or a run and --test", file=sys.stderr)
+        return 1
+    out = Path(args.out)
+    written = [out / "comparison.csv", out / "comparison.png"]
+    clash = [str(p) for p in written if p.exists()]
+    if clash and not args.force:
+        print(f"{', '.join(clash)} exist: choose another --out or pass --force to replace them", file=sys.stderr)
+        return 1
+    try:
+        found = compare(*sources, channels=args.channel, labels=labels)
+    except (KeyError, ValueError, OSError, DeckError) as exc:
+        print(f"cannot compare: {exc.args[0] if isinstance(exc, KeyError) else exc}", file=sys.stderr)
+        return 1
+    out.mkdir(parents=True, exist_ok=True)
+    found.table.to_csv(written[0], index=False, float_format="%.6g")
+    found.figure().savefig(written[1], dpi=100)
+    shown = found.table[["channel", "source", "overall", "grade", "corridor", "phase", "magnitude", "slope",
+                         "time shift [ms]", "peak difference [%]"]]
+    print(f"reference: {labels[0]}; ISO/TS 18571 ratings (1 is identical):")
+    print(shown.to_string(index=False, float_format=lambda x: f"{x:.3f}"))
+    print(f"wrote {written[0]} and {written[1]}")
+    return 0
+
+
 def cmd_check(args) -> int:
     from mvma2d import DeckError
     from mvma2d.io.decks import parse_deck
@@ -557,6 +593,14 @@ def main(argv=None) -> int:
     p.add_argument("--gif", action="store_true", help="also write animation.gif, a frame per output time")
     _output_options(p)
     p.set_defaults(func=cmd_report)
+    p = sub.add_parser("compare", help="overlay and rate (ISO/TS 18571) channels of runs and a test")
+    p.add_argument("results", nargs="+", help="result.npz files written by run")
+    p.add_argument("--test", help="a test's channels: an ISO-MME folder or zip, or a CSV (time [ms] first)")
+    p.add_argument("--channel", action="append", required=True,
+                   help="an ISO channel code or pattern (??HEAD0000??ACR?), or CATEGORY:COLUMN of a run; repeat")
+    p.add_argument("--out", default="comparison", help="folder for comparison.csv and comparison.png")
+    p.add_argument("--force", action="store_true", help="replace an earlier comparison's files")
+    p.set_defaults(func=cmd_compare)
     p = sub.add_parser("check", help="list every error and warning in a deck")
     p.add_argument("deck")
     p.add_argument("--step", action="store_true",

@@ -154,6 +154,29 @@ display(table_1322.round(3))
 summary += [{"figure": "13-22 (0-30 ms)", "quantity": r["quantity"], "largest |difference|": r["largest difference 0-30 ms"],
              "tolerance": float(r["tolerance (0-30 ms)"].split()[0]), "within": r["within"]} for r in rows]
 
+# %% [markdown]
+# The same comparison as one number per curve: `mvma2d.compare` rates a curve against a reference
+# by ISO/TS 18571's objective rating (corridor, phase, magnitude and slope scores between 0 and 1,
+# weighted 0.4, 0.2, 0.2, 0.2; 1 is identical). Here the hip's normal force and deflection against
+# Figure 13-22 over every printed row (5 ms apart, resampled at the standard's 10 kHz): the early
+# rows agree to the tolerances above, the later ones carry the guessed knee bar.
+
+# %%
+def as_series(values, unit):
+    values = values.dropna()
+    series = pd.Series(values.to_numpy(dtype=float), index=pd.Index(values.index, name="time [ms]"))
+    series.attrs["unit"] = unit
+    return series
+
+
+figure_13_22 = {name: as_series(QUANTITIES[name][0], "lb" if "force" in name else "in")
+                for name in ("normal force [lb]", "deflection [in]")}
+simulated = {name: as_series(QUANTITIES[name][1], "lb" if "force" in name else "in") for name in figure_13_22}
+hip_rating = mvma2d.compare(figure_13_22, simulated, channels=list(figure_13_22), labels=["Figure 13-22", "mvma2d"])
+display(hip_rating.table[["channel", "overall", "grade", "corridor", "phase", "magnitude", "slope",
+                          "time shift [ms]", "peak difference [%]"]].round(3))
+assert hip_rating.table["overall"].between(0.0, 1.0).all()
+
 # %%
 fig, axes = plt.subplots(1, 3, figsize=(13, 3.3), layout="constrained")
 for ax, name in zip(axes, ("deflection [in]", "normal force [lb]", "position along the line")):
