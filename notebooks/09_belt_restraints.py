@@ -134,7 +134,7 @@ stick.frame_sequence(belted, [0, 40, 80, 120], size=3.0);
 
 # %%
 printed = pd.read_csv(REFERENCE / "example2_upper_torso_belt.csv")
-plot_belts(belted, printed=printed, printed_label="Figure 13-33");
+display(plot_belts(belted, printed=printed, printed_label="Figure 13-33"))
 
 # %% [markdown]
 # The webbing law alone, fed the printed elongations (with the four misread digits of

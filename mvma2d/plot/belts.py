@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-import matplotlib.pyplot as plt
+from matplotlib.figure import Figure
 
 #: the file ``mvma2d run`` draws it to
 FIGURE_NAME = "04_belts.png"
@@ -26,7 +26,8 @@ def plot_belts(result, *, printed=None, printed_label: str = "printed", units: s
     matplotlib.figure.Figure
     """
     pages = result.belts(units=units)
-    fig, (top, bottom) = plt.subplots(2, 1, figsize=(7.5, 6.0), sharex=True)
+    fig = Figure(figsize=(7.5, 6.0))      # no pyplot: a run's folder check names this file before any figure
+    top, bottom = fig.subplots(2, 1, sharex=True)
     force = next(c for c in pages.columns if c.startswith("resultant force"))
     length = next(c for c in pages.columns if c.startswith("deflection ["))
     for name, page in pages.groupby("belt", sort=False):
