@@ -135,10 +135,11 @@ def test_every_notebook_runs_in_voila_and_its_controls_show_their_numbers(voila_
     passes under nbclient need not render in a browser."""
     tries = notebook.with_suffix(".py").read_text().count("explore(")
     with browser.page_at(voila_notebooks + "voila/render/" + notebook.name) as page:
-        page.locator("body").wait_for(timeout=300_000)
-        page.wait_for_load_state("networkidle", timeout=300_000)
+        # a notebook renders in under 20 s here; two minutes each before a failure, not hours
+        page.locator("body").wait_for(timeout=120_000)
+        page.wait_for_load_state("networkidle", timeout=120_000)
         if tries:
-            page.locator(".widget-interact").first.wait_for(timeout=300_000)
+            page.locator(".widget-interact").first.wait_for(timeout=120_000)
         assert browser.errors_shown(page) == []
         records = browser.try_controls(page)
         assert len(records) == tries, "every explore cell shows its control"

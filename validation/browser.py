@@ -68,15 +68,16 @@ def free_port() -> int:
 def voila(path: Path):
     """Serve a notebook, or a folder of them, with Voila on a free local port; yields the address
     (a folder's notebook NAME is at ``address + "voila/render/NAME"``). Errors show with their
-    tracebacks; the kernel of a page closed is shut down within seconds."""
+    tracebacks; the kernel of a page closed is shut down after two idle minutes."""
     path = Path(path)
     port = free_port()
     log = open(os.devnull, "w")
     server = subprocess.Popen(
         [sys.executable, "-m", "voila", path.name if path.is_file() else ".", "--no-browser",
          f"--port={port}", "--Voila.ip=127.0.0.1", "--show_tracebacks=True",
-         # a closed page's kernel goes within seconds, not when the server stops
-         "--MappingKernelManager.cull_interval=2", "--MappingKernelManager.cull_idle_timeout=4"],
+         # a closed page's kernel goes after two idle minutes, not when the server stops (a
+         # few seconds culled a kernel whose page was still loading on a busy machine)
+         "--MappingKernelManager.cull_interval=10", "--MappingKernelManager.cull_idle_timeout=120"],
         cwd=path.parent if path.is_file() else path, stdout=log, stderr=subprocess.STDOUT)
     try:
         yield f"http://127.0.0.1:{port}/"
