@@ -65,29 +65,34 @@ def free_port() -> int:
 
 
 @contextlib.contextmanager
+def server(arguments: list[str], cwd: Path, env: dict | None = None):
+    """``python -m ARGUMENTS`` (``{port}`` replaced by a free local port) in ``cwd``, its output
+    discarded; yields its address and stops it afterwards."""
+    port = free_port()
+    with open(os.devnull, "w") as log:
+        process = subprocess.Popen([sys.executable, "-m", *(a.format(port=port) for a in arguments)], cwd=cwd,
+                                   env=env, stdout=log, stderr=subprocess.STDOUT)
+        try:
+            yield f"http://127.0.0.1:{port}/"
+        finally:
+            process.terminate()
+            try:
+                process.wait(timeout=30)
+            except subprocess.TimeoutExpired:
+                process.kill()
+
+
 def voila(path: Path):
     """Serve a notebook, or a folder of them, with Voila on a free local port; yields the address
     (a folder's notebook NAME is at ``address + "voila/render/NAME"``). Errors show with their
     tracebacks; the kernel of a page closed is shut down after two idle minutes."""
     path = Path(path)
-    port = free_port()
-    log = open(os.devnull, "w")
-    server = subprocess.Popen(
-        [sys.executable, "-m", "voila", path.name if path.is_file() else ".", "--no-browser",
-         f"--port={port}", "--Voila.ip=127.0.0.1", "--show_tracebacks=True",
-         # a closed page's kernel goes after two idle minutes, not when the server stops (a
-         # few seconds culled a kernel whose page was still loading on a busy machine)
-         "--MappingKernelManager.cull_interval=10", "--MappingKernelManager.cull_idle_timeout=120"],
-        cwd=path.parent if path.is_file() else path, stdout=log, stderr=subprocess.STDOUT)
-    try:
-        yield f"http://127.0.0.1:{port}/"
-    finally:
-        server.terminate()
-        try:
-            server.wait(timeout=30)
-        except subprocess.TimeoutExpired:
-            server.kill()
-        log.close()
+    return server(["voila", path.name if path.is_file() else ".", "--no-browser", "--port={port}",
+                   "--Voila.ip=127.0.0.1", "--show_tracebacks=True",
+                   # a closed page's kernel goes after two idle minutes, not when the server stops (a
+                   # few seconds culled a kernel whose page was still loading on a busy machine)
+                   "--MappingKernelManager.cull_interval=10", "--MappingKernelManager.cull_idle_timeout=120"],
+                  cwd=path.parent if path.is_file() else path)
 
 
 @contextlib.contextmanager

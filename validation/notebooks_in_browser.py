@@ -1,8 +1,8 @@
 """Every notebook in a real browser, as a student opens it: ``python validation/notebooks_in_browser.py
 [--lab] [--voila] [NAME ...]``.
 
-JupyterLab (``--lab``, the default; needs ``pip install jupyterlab``, which the project does not
-declare): each notebook opened fresh, Run > Run All Cells from the menu, the run waited for, the
+JupyterLab (``--lab``, the default; needs ``pip install -e ".[lab]"``, which the quick start does
+not install): each notebook opened fresh, Run > Run All Cells from the menu, the run waited for, the
 outputs searched for errors, then the first slider of every "Try it" control dragged with the
 mouse and its numbers table waited for. Voila (``--voila``; tests/test_browser.py does the same in
 the suite): each notebook rendered as an application, the same checks. Prints one line per
@@ -15,7 +15,6 @@ from __future__ import annotations
 import contextlib
 import json
 import os
-import subprocess
 import sys
 import tempfile
 import time
@@ -30,26 +29,15 @@ NOTEBOOKS = browser.ROOT / "notebooks"
 def lab_server():
     """JupyterLab on a free port over notebooks/, with its own settings (every cell kept in the
     page, so that the controls below the fold can be found) and no token; yields its address."""
-    port = browser.free_port()
     with tempfile.TemporaryDirectory() as settings:
         tracker = Path(settings) / "@jupyterlab" / "notebook-extension" / "tracker.jupyterlab-settings"
         tracker.parent.mkdir(parents=True)
         tracker.write_text(json.dumps({"windowingMode": "none"}))
         env = dict(os.environ, JUPYTERLAB_SETTINGS_DIR=settings, JUPYTERLAB_WORKSPACES_DIR=settings)
-        log = open(os.devnull, "w")
-        server = subprocess.Popen(
-            [sys.executable, "-m", "jupyter", "lab", "--no-browser", f"--port={port}", "--ServerApp.token=",
-             "--ServerApp.password=", "--ServerApp.ip=127.0.0.1", "--ServerApp.disable_check_xsrf=True",
-             "--allow-root"], cwd=NOTEBOOKS, env=env, stdout=log, stderr=subprocess.STDOUT)
-        try:
-            yield f"http://127.0.0.1:{port}/"
-        finally:
-            server.terminate()
-            try:
-                server.wait(timeout=30)
-            except subprocess.TimeoutExpired:
-                server.kill()
-            log.close()
+        with browser.server(["jupyter", "lab", "--no-browser", "--port={port}", "--ServerApp.token=",
+                             "--ServerApp.password=", "--ServerApp.ip=127.0.0.1",
+                             "--ServerApp.disable_check_xsrf=True", "--allow-root"], NOTEBOOKS, env) as url:
+            yield url
 
 
 def run_in_lab(page, timeout: float = 600.0) -> float:
@@ -121,7 +109,7 @@ def main(argv: list[str]) -> int:
         try:
             import jupyterlab  # noqa: F401
         except ImportError:
-            print("JupyterLab: skipped, pip install jupyterlab")
+            print('JupyterLab: skipped, pip install -e ".[lab]"')
             fronts.remove("--lab")
     for front in fronts:
         server = lab_server() if front == "--lab" else browser.voila(NOTEBOOKS)
