@@ -61,6 +61,9 @@ def pick(found: dict, name: str, result=None) -> pd.Series:
         table = result.table(int(category), every_step=every)
         if column not in table.columns:
             raise KeyError(f"category {category} has no column {column!r}; it has {list(table.columns)[1:8]} ...")
+        if table["time [ms]"].duplicated().any():
+            raise KeyError(f"category {category} has several rows per time (one per contact or belt): name the "
+                           "channel by its ISO code, or pass the curve as a Series")
         series = pd.Series(table[column].to_numpy(dtype=float), index=pd.Index(table["time [ms]"], name="time [ms]"),
                            name=name)
         unit = column.rsplit("[", 1)[1].rstrip("]") if "[" in column else ""

@@ -53,6 +53,8 @@ def test_what_cannot_be_compared_is_refused_with_what_there_is(example_1):
         mvma2d.compare(example_1, example_1, channels=["??HEAD0000??AC??"])
     with pytest.raises(ValueError, match="different units"):
         mvma2d.compare({"a": series(PULSE)}, {"a": series(PULSE, unit="g")}, channels=["a"])
+    with pytest.raises(KeyError, match="several rows per time"):
+        mvma2d.compare(example_1, example_1, channels=["4:normal force [lb]"])
     with pytest.raises(ValueError, match="at least one source"):
         mvma2d.compare(example_1, channels=["a"])
 
