@@ -17,8 +17,10 @@ Channels (test object 1, the vehicle and its occupant; position from the deck, b
 * the vehicle's acceleration, velocity and displacement along X (and Z when it moves
   vertically), at every step (category 1): ``VEHC``, position 0.
 
-The filter class is 0, unfiltered: a simulation's channels are not filtered, and card 1004's
-Martin-Graham filter is not a CFC class. Position (DEFINED, the deck has no seat): 1 (front
+The filter class is 0, unfiltered: a simulation's channels are not filtered. Where card 1004's
+Martin-Graham filter acts at the run's step (category 7 differs from 6), the head, chest and
+pelvis channels come filtered too, class S (special filter, described in the channel's header):
+it is not a CFC class. Position (DEFINED, the deck has no seat): 1 (front
 left, a driver) with a steering column, 3 (front right) without. Dummy (DEFINED): H2 or H3
 when the deck's titles name a Hybrid II or III, else 00.
 """
@@ -31,9 +33,13 @@ import re
 import numpy as np
 
 from mvma2d.core import vehicle as cv
-from mvma2d.io.isomme import Channel, channel_code, write_isomme
+from mvma2d.io.isomme import NOVALUE, Channel, channel_code, write_isomme
 from mvma2d.post.reference import LEG_SHARE
-from mvma2d.results.accelerations import body_axis_accelerations
+from mvma2d.results.accelerations import (
+    body_axis_accelerations,
+    filter_settings,
+    filtered_body_axis_accelerations,
+)
 from mvma2d.results.format import title_lines
 
 ACCELERATION, FORCE, VELOCITY, LENGTH = "m/(s*s)", "N", "m/s", "m"
@@ -63,16 +69,26 @@ def channels(result) -> list[Channel]:
     start = float(result.step_time[0]) if len(result.step_time) else deck.controls.start_time * 1e-3
     out = []
 
-    def add(location, fine, dimension, direction, name, unit, values, interval, where=position):
+    def add(location, fine, dimension, direction, name, unit, values, interval, where=position, filter_class="0",
+            header=None):
         code = channel_code(test_object="1", position=where, main_location=location, fine_location_1=fine[:2],
                             fine_location_2=fine[2:4], fine_location_3=fine[4:6], physical_dimension=dimension,
-                            direction=direction, filter_class="0")
-        out.append(Channel(code, name, unit, start, interval, np.asarray(values, dtype=float)))
+                            direction=direction, filter_class=filter_class)
+        out.append(Channel(code, name, unit, start, interval, np.asarray(values, dtype=float), header or {}))
 
-    for site, accel in body_axis_accelerations(result).items():
-        for column, direction, what in ((0, "X", "X (A-P)"), (1, "Z", "Z (S-I)"), (2, "R", "resultant")):
-            add(SITES[site], f"0000{dummy}", "AC", direction, f"{site} acceleration {what}", ACCELERATION,
-                accel[:, column], step)
+    sets = [("0", "", body_axis_accelerations(result), None)]
+    settings = filter_settings(result) if 7 in result.categories else None
+    if settings is not None:     # card 1004's filter acts at this step: its channels too, class S
+        cutoff, termination, weights, extension = settings
+        described = {"Channel frequency class": NOVALUE, "Cut off frequency": f"{cutoff:g}",
+                     "Comments": f"Martin-Graham filter (card 1004): cut-off {cutoff:g} Hz, termination "
+                                 f"{termination:g} Hz, {2 * weights + 1} weights, {extension} end extension"}
+        sets.append(("S", ", Martin-Graham filtered", filtered_body_axis_accelerations(result), described))
+    for filter_class, filtered, accelerations, header in sets:
+        for site, accel in accelerations.items():
+            for column, direction, what in ((0, "X", "X (A-P)"), (1, "Z", "Z (S-I)"), (2, "R", "resultant")):
+                add(SITES[site], f"0000{dummy}", "AC", direction, f"{site} acceleration {what}{filtered}",
+                    ACCELERATION, accel[:, column], step, filter_class=filter_class, header=header)
     if 40 in result.categories:
         axial = result.table(40, units="si")["femur axial load [N]"].to_numpy()
         for side, word in (("LE", "left"), ("RI", "right")):

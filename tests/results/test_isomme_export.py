@@ -28,7 +28,7 @@ CODE_TABLE = {
                         "B4": "belt at lower diagonal belt", "B6": "belt at lap belt outside"},
     "physical dimension": {"AC": "Acceleration", "FO": "Force", "VE": "Velocity", "DS": "Displacement"},
     "direction": {"0": "Undefined/other", "X": "Longitudinal", "Z": "Vertical", "R": "Resultant"},
-    "filter class": {"0": "Unfiltered"},
+    "filter class": {"0": "Unfiltered", "S": "Special Filter"},
 }
 WIDTHS = (1, 1, 4, 2, 2, 2, 2, 1, 1)
 UNITS = {"AC": "m/(s*s)", "FO": "N", "VE": "m/s", "DS": "m"}
@@ -98,3 +98,24 @@ def test_the_channels_equal_the_run_to_print_precision(exported):
         pages = result.belts(units="si")
         lap = pages[pages["belt"] == "lap belt"]["resultant force [N]"]
         np.testing.assert_allclose(by_code["13SEBE0000B6FO00"].values, lap, rtol=5e-9, atol=1e-9)
+
+
+def test_a_filter_that_acts_adds_the_filtered_channels_as_class_s(tmp_path):
+    import copy
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", mvma2d.DeckWarning)
+        deck = mvma2d.load_deck(DECKS / "tutorial_example_1.dat")
+    deck = copy.deepcopy(deck)
+    deck.output.cutoff_frequency, deck.output.termination_frequency = 100.0, 150.0   # below 500 Hz: it acts
+    result = mvma2d.simulate(deck)
+    _, channels = read_isomme(result.to_isomme(tmp_path))
+    by_code = {c.code: c for c in channels}
+    filtered = by_code["13HEAD0000H2ACRS"]
+    assert "Martin-Graham" in filtered.header["Comments"] and filtered.header["Cut off frequency"] == "100"
+    every = result.table(7, every_step=True, units="si")
+    np.testing.assert_allclose(filtered.values, every["head resultant acceleration [m/s^2]"], rtol=5e-9, atol=1e-9)
+    assert "13HEAD0000H2ACR0" in by_code                    # the unfiltered channel stays
+    # Example 1 as given: its 500 Hz cut-off has no effect at 1 ms, so no class S channel
+    _, plain = read_isomme(mvma2d.simulate(mvma2d.load_deck(DECKS / "tutorial_example_1.dat")).to_isomme(tmp_path / "x"))
+    assert not [c for c in plain if c.code.endswith("S")]
