@@ -43,7 +43,7 @@ def test_the_workbench_in_a_browser_positions_drags_saves_and_reloads(tmp_path):
     saved = tmp_path / "positioned.dat"
     with browser.voila(WORKBENCH) as url, browser.page_at(url) as page:
         status = page.locator(".widget-html", has_text="largest link angular acceleration").first
-        status.wait_for(timeout=180_000)
+        status.wait_for(timeout=600_000)          # a fresh clone compiles kernels on the way
         figure = browser.visible_figure(page)
         page.wait_for_function("() => window.__paints.length > 0", timeout=60_000)
         page.screenshot(path=str(SHOTS / "before.png"), full_page=True)
@@ -135,11 +135,12 @@ def test_every_notebook_runs_in_voila_and_its_controls_show_their_numbers(voila_
     passes under nbclient need not render in a browser."""
     tries = notebook.with_suffix(".py").read_text().count("explore(")
     with browser.page_at(voila_notebooks + "voila/render/" + notebook.name) as page:
-        # a notebook renders in under 20 s here; two minutes each before a failure, not hours
-        page.locator("body").wait_for(timeout=120_000)
-        page.wait_for_load_state("networkidle", timeout=120_000)
+        # a notebook renders in under 20 s once the kernels are compiled; in a fresh clone the first
+        # notebook to need one compiles it in its own kernel (a minute or more: found in CI)
+        page.locator("body").wait_for(timeout=600_000)
+        page.wait_for_load_state("networkidle", timeout=600_000)
         if tries:
-            page.locator(".widget-interact").first.wait_for(timeout=120_000)
+            page.locator(".widget-interact").first.wait_for(timeout=600_000)
         assert browser.errors_shown(page) == []
         records = browser.try_controls(page)
         assert len(records) == tries, "every explore cell shows its control"

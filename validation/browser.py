@@ -85,13 +85,14 @@ def server(arguments: list[str], cwd: Path, env: dict | None = None):
 def voila(path: Path):
     """Serve a notebook, or a folder of them, with Voila on a free local port; yields the address
     (a folder's notebook NAME is at ``address + "voila/render/NAME"``). Errors show with their
-    tracebacks; the kernel of a page closed is shut down after two idle minutes."""
+    tracebacks; the kernel of a page closed is shut down after ten idle minutes."""
     path = Path(path)
     return server(["voila", path.name if path.is_file() else ".", "--no-browser", "--port={port}",
                    "--Voila.ip=127.0.0.1", "--show_tracebacks=True",
-                   # a closed page's kernel goes after two idle minutes, not when the server stops (a
-                   # few seconds culled a kernel whose page was still loading on a busy machine)
-                   "--MappingKernelManager.cull_interval=10", "--MappingKernelManager.cull_idle_timeout=120"],
+                   # a closed page's kernel goes after ten idle minutes, not when the server stops:
+                   # an open page did not keep its kernel from the cull, so a shorter wait culled ones whose
+                   # pages were still loading on a busy machine or a fresh clone (found in CI)
+                   "--MappingKernelManager.cull_interval=30", "--MappingKernelManager.cull_idle_timeout=600"],
                   cwd=path.parent if path.is_file() else path)
 
 
@@ -108,7 +109,7 @@ def page_at(url: str, *, width: int = 1400, height: int = 1100):
             page.add_init_script(TIMING_SCRIPT)
             for attempt in range(60):
                 try:
-                    page.goto(url, timeout=180_000)
+                    page.goto(url, timeout=600_000)    # Voila answers once the notebook ran
                     break
                 except Exception:
                     if attempt == 59:
