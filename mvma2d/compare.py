@@ -6,8 +6,9 @@ channels (:func:`mvma2d.read_channels`), or a mapping of names to Series with ti
 the index. A run's channels are those of its ISO-MME export (:mod:`mvma2d.results.isomme`:
 SI, ISO channel codes), so that a run and a test name the head's resultant alike; a channel is
 chosen by its name or an ISO pattern with ``?`` wildcards (``??HEAD0000??ACR?`` matches a
-simulation's ``13HEAD0000H2ACR0`` and a test's ``11HEAD0000H3ACRA``), or, in a run, as
-``category:column`` (``48:hip x [in]``).
+simulation's ``13HEAD0000H2ACR0`` and a test's ``11HEAD0000H3ACRA``; where it matches one channel
+in several filter classes, as a run's unfiltered and filtered ones, the unfiltered), or, in a
+run, as ``category:column`` (``48:hip x [in]``).
 """
 
 from __future__ import annotations
@@ -72,6 +73,10 @@ def pick(found: dict, name: str, result=None) -> pd.Series:
     if name in found:
         return found[name]
     matches = [k for k in found if fnmatch.fnmatchcase(k, name.replace("*", "[*]"))]
+    if len(matches) > 1 and len({k[:15] for k in matches}) == 1 and len(matches[0]) == 16:
+        # one channel in several filter classes (a run's unfiltered and filtered): the unfiltered,
+        # unless the pattern names the class
+        matches = [k for k in matches if k.endswith("0")] or matches
     if len(matches) == 1:
         return found[matches[0]]
     raise KeyError(f"channel {name!r}: {'several match: ' + ', '.join(matches) if matches else 'none matches'}"

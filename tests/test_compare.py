@@ -46,6 +46,16 @@ def test_a_run_is_matched_to_a_test_by_its_iso_code(example_1):
     assert head.name == "13HEAD0000H2ACR0" and head.attrs["unit"] == "m/(s*s)"
 
 
+def test_a_pattern_that_matches_a_channel_in_two_filter_classes_takes_the_unfiltered(example_1):
+    """Found in CI: at a 0.5 ms step card 1004's filter acts, the export adds class S channels, and
+    ??HEAD0000??ACR? matched two."""
+    filtered = copy.deepcopy(example_1.deck)
+    filtered.output.cutoff_frequency, filtered.output.termination_frequency = 100.0, 150.0
+    both = mvma2d.simulate(filtered)             # its head resultant comes unfiltered (0) and filtered (S)
+    found = mvma2d.compare(both, both, channels=["??HEAD0000??ACR?", "??HEAD0000??ACRS"])
+    assert [c["reference"].name for c in found.curves.values()] == ["13HEAD0000H2ACR0", "13HEAD0000H2ACRS"]
+
+
 def test_what_cannot_be_compared_is_refused_with_what_there_is(example_1):
     with pytest.raises(KeyError, match=r"none matches \(the source has 13HEAD0000H2ACX0"):
         mvma2d.compare(example_1, example_1, channels=["??NECK????????????"])
