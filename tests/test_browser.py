@@ -7,6 +7,7 @@ Skips, saying why, where Voila, Playwright or Chromium is missing (``pip install
 ``$MVMA2D_BROWSER_SCREENSHOTS``): before.png, slider.png, dragged.png.
 """
 
+import contextlib
 import os
 import time
 import warnings
@@ -138,9 +139,11 @@ def test_every_notebook_runs_in_voila_and_its_controls_show_their_numbers(voila_
         # a notebook renders in under 20 s once the kernels are compiled; in a fresh clone the first
         # notebook to need one compiles it in its own kernel (a minute or more: found in CI)
         page.locator("body").wait_for(timeout=600_000)
-        page.wait_for_load_state("networkidle", timeout=600_000)
         if tries:
             page.locator(".widget-interact").first.wait_for(timeout=600_000)
+        else:   # no control to wait for; "network idle" can wait for minutes beside a live kernel
+            with contextlib.suppress(Exception):
+                page.wait_for_load_state("networkidle", timeout=30_000)
         assert browser.errors_shown(page) == []
         records = browser.try_controls(page)
         assert len(records) == tries, "every explore cell shows its control"

@@ -123,7 +123,9 @@ def main(argv: list[str]) -> int:
                             ok, found = check(page, notebook)
                     else:
                         with browser.page_at(url + f"voila/render/{notebook.name}") as page:
-                            page.wait_for_load_state("networkidle", timeout=300_000)
+                            page.locator("body").wait_for(timeout=600_000)
+                            with contextlib.suppress(Exception):   # can wait minutes beside a live kernel
+                                page.wait_for_load_state("networkidle", timeout=30_000)
                             ran = time.monotonic() - start
                             ok, found = check(page, notebook)
                 except Exception as exc:           # noqa: BLE001 - reported per notebook, the others go on
