@@ -140,7 +140,11 @@ def test_every_notebook_runs_in_voila_and_its_controls_show_their_numbers(voila_
         # notebook to need one compiles it in its own kernel (a minute or more: found in CI)
         page.locator("body").wait_for(timeout=600_000)
         if tries:
-            page.locator(".widget-interact").first.wait_for(timeout=600_000)
+            try:
+                page.locator(".widget-interact").first.wait_for(timeout=240_000)
+            except Exception:   # seen in fresh clones: a page left without its kernel; a reload starts one
+                page.reload(timeout=600_000)
+                page.locator(".widget-interact").first.wait_for(timeout=600_000)
         else:   # no control to wait for; "network idle" can wait for minutes beside a live kernel
             with contextlib.suppress(Exception):
                 page.wait_for_load_state("networkidle", timeout=30_000)
