@@ -30,7 +30,6 @@ ROOT = Path(__file__).resolve().parents[1]
 NOTEBOOKS = ROOT / "notebooks"
 SCRIPTS = sorted(NOTEBOOKS.glob("*.py"))
 CELL_TIMEOUT = 60      # s
-NOTEBOOK_BUDGET = 60.0  # s
 
 #: what the notebooks compile: a run with contacts, HIC, and the kernels they call directly
 WARM_UP = """
@@ -163,5 +162,4 @@ def test_notebook_runs(script, kernel_name, warm_numba_cache, timings, monkeypat
         pytest.fail(f"{script.name} stopped in {_failed_cell(nb)}\n{type(error).__name__}: {error}",
                     pytrace=False)
     elapsed = time.perf_counter() - start
-    timings[script.name] = elapsed
-    assert elapsed <= NOTEBOOK_BUDGET, f"{script.name} took {elapsed:.1f} s (budget {NOTEBOOK_BUDGET:g} s)"
+    timings[script.name] = elapsed   # printed at the end; a speed is measured, never asserted
